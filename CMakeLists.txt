@@ -1,0 +1,28 @@
+cmake_minimum_required(VERSION 3.16)
+project(soilSPH VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# -O3 -march=native: the hot pair loops vectorise; builds are per machine anyway.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -march=native")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(VTK REQUIRED COMPONENTS IOGeometry IOLegacy CommonCore CommonDataModel)
+
+# Applications land in build/bin so tutorials can put one folder on PATH.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_subdirectory(libraries)
+add_subdirectory(applications)
+
+option(SOILSPH_BUILD_TESTS "Build the Catch2 test suite" ON)
+if(SOILSPH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,143 @@
+#pragma once
+// Cell-linked list: O(N) neighbour search by counting sort of particles into a
+// uniform grid of cells no smaller than the kernel support. Periodic axes wrap,
+// with the image shift applied once per visited cell, not per pair.
+#include "sph/core/Types.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace sph {
+
+template <int D>
+struct Box {
+    Vec<D> lo = Vec<D>::Zero();
+    Vec<D> hi = Vec<D>::Zero();
+    std::array<bool, D> periodic{};
+    bool contains(const Vec<D>& x) const {
+        for (int d = 0; d < D; ++d)
+            if (!periodic[d] && (x[d] < lo[d] || x[d] > hi[d])) return false;
+        return true;
+    }
+    // Brings a position back into the box along periodic axes.
+    void wrap(Vec<D>& x) const {
+        for (int d = 0; d < D; ++d) {
+            if (!periodic[d]) continue;
+            const Real L = hi[d] - lo[d];
+            if (x[d] < lo[d]) x[d] += L;
+            else if (x[d] >= hi[d]) x[d] -= L;
+        }
+    }
+};
+
+template <int D>
+class CellList {
+public:
+    void setGrid(const Box<D>& box, Real minCellSize) {
+        box_ = box;
+        numCells_ = 1;
+        for (int d = 0; d < D; ++d) {
+            const Real L = box.hi[d] - box.lo[d];
+            int n = std::max(1, static_cast<int>(std::floor(L / minCellSize)));
+            // A periodic axis needs >= 3 cells or a cell would be visited twice.
+            if (box.periodic[d] && n < 3) n = 3;
+            n_[d] = n;
+            size_[d] = L / n;
+            inv_[d] = 1 / size_[d];
+            numCells_ *= n;
+        }
+    }
+
+    const Box<D>& box() const { return box_; }
+
+    // Counting sort of particle indices by cell; order() lists them cell by cell.
+    void build(const std::vector<Vec<D>>& x) {
+        const std::size_t N = x.size();
+        cellOf_.resize(N);
+        start_.assign(numCells_ + 1, 0);
+        for (std::size_t i = 0; i < N; ++i) {
+            cellOf_[i] = cellIndex(x[i]);
+            ++start_[cellOf_[i] + 1];
+        }
+        for (std::size_t c = 0; c < numCells_; ++c) start_[c + 1] += start_[c];
+        order_.resize(N);
+        std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+        for (std::size_t i = 0; i < N; ++i) order_[fill[cellOf_[i]]++] = static_cast<std::uint32_t>(i);
+    }
+
+    const std::vector<std::uint32_t>& order() const { return order_; }
+
+    // Calls f(j, xij, r2) for every particle j of the built set within r of xi,
+    // where xij = xi - xj (periodic image included). The particle itself is included.
+    template <class F>
+    void forNeighbours(const Vec<D>& xi, const std::vector<Vec<D>>& xj, Real r, F&& f) const {
+        const Real r2max = r * r;
+        std::array<int, D> c;
+        for (int d = 0; d < D; ++d) c[d] = cellCoord(xi[d], d);
+        auto visit = [&](std::size_t cell, const Vec<D>& shift) {
+            for (std::uint32_t k = start_[cell], e = start_[cell + 1]; k < e; ++k) {
+                const std::uint32_t j = order_[k];
+                const Vec<D> xij = xi - xj[j] - shift;
+                const Real r2 = xij.squaredNorm();
+                if (r2 < r2max) f(j, xij, r2);
+            }
+        };
+        std::array<int, D> nc;
+        Vec<D> shift;
+        if constexpr (D == 2) {
+            for (int oy = -1; oy <= 1; ++oy) {
+                if (!axis(c[1] + oy, 1, nc[1], shift[1])) continue;
+                for (int ox = -1; ox <= 1; ++ox) {
+                    if (!axis(c[0] + ox, 0, nc[0], shift[0])) continue;
+                    visit(nc[0] + n_[0] * nc[1], shift);
+                }
+            }
+        } else {
+            for (int oz = -1; oz <= 1; ++oz) {
+                if (!axis(c[2] + oz, 2, nc[2], shift[2])) continue;
+                for (int oy = -1; oy <= 1; ++oy) {
+                    if (!axis(c[1] + oy, 1, nc[1], shift[1])) continue;
+                    for (int ox = -1; ox <= 1; ++ox) {
+                        if (!axis(c[0] + ox, 0, nc[0], shift[0])) continue;
+                        visit(nc[0] + n_[0] * (nc[1] + std::size_t(n_[1]) * nc[2]), shift);
+                    }
+                }
+            }
+        }
+    }
+
+private:
+    int cellCoord(Real xd, int d) const {
+        const int k = static_cast<int>(std::floor((xd - box_.lo[d]) * inv_[d]));
+        return std::clamp(k, 0, n_[d] - 1);
+    }
+    std::size_t cellIndex(const Vec<D>& x) const {
+        std::size_t idx = 0, stride = 1;
+        for (int d = 0; d < D; ++d) {
+            idx += stride * cellCoord(x[d], d);
+            stride *= n_[d];
+        }
+        return idx;
+    }
+    // Maps a neighbour cell coordinate onto the grid; false if it lies outside a wall-bounded axis.
+    bool axis(int k, int d, int& out, Real& shift) const {
+        shift = 0;
+        if (k >= 0 && k < n_[d]) { out = k; return true; }
+        if (!box_.periodic[d]) return false;
+        const Real L = box_.hi[d] - box_.lo[d];
+        if (k < 0) { out = k + n_[d]; shift = -L; }
+        else { out = k - n_[d]; shift = L; }
+        return true;
+    }
+
+    Box<D> box_;
+    std::array<int, D> n_{};
+    Vec<D> size_ = Vec<D>::Zero(), inv_ = Vec<D>::Zero();
+    std::size_t numCells_ = 0;
+    std::vector<std::uint32_t> cellOf_, start_, order_;
+};
+
+}  // namespace sph

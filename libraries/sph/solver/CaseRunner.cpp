@@ -1,0 +1,362 @@
+#include "sph/solver/CaseRunner.hpp"
+
+#include "sph/dictionary/Dictionary.hpp"
+#include "sph/dictionary/InputError.hpp"
+#include "sph/functionObjects/FunctionObject.hpp"
+#include "sph/io/ParticleFile.hpp"
+#include "sph/io/VtkWriter.hpp"
+
+#include <omp.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace sph {
+
+namespace {
+
+std::atomic<int> stopSignal{0};
+extern "C" void onSignal(int sig) { stopSignal = sig; }
+
+std::string findStartFolder(const std::string& caseDir, const TimeControl& tc, double& t0) {
+    const auto times = listTimeFolders(caseDir);
+    if (times.empty())
+        throw InputError("no time folder with particles in case '" + caseDir + "' (run the pre-processor to fill 0/)",
+                         caseDir + "/system/controlDict", 0);
+    if (tc.startFrom == TimeControl::StartFrom::firstTime) { t0 = times.front().first; return times.front().second; }
+    if (tc.startFrom == TimeControl::StartFrom::latestTime) { t0 = times.back().first; return times.back().second; }
+    std::string avail;
+    for (const auto& [t, n] : times) {
+        if (std::abs(t - tc.startTime) <= 1e-12 * std::max(1.0, std::abs(t))) { t0 = t; return n; }
+        avail += " " + n;
+    }
+    throw InputError("startTime " + tc.timeName(tc.startTime) + " has no time folder; available:" + avail,
+                     caseDir + "/system/controlDict", 0);
+}
+
+struct TimeState {
+    double value = 0;
+    long index = 0;
+    double lost = 0;
+    bool fromSolver = false;   // false: a pre-processor's 0/
+};
+
+TimeState readTimeState(const std::string& folder, double folderTime) {
+    TimeState s;
+    s.value = folderTime;
+    const std::string f = folder + "/time";
+    if (!fs::exists(f)) return s;
+    const Dictionary d = Dictionary::fromFile(f);
+    s.value = d.get<double>("value");
+    s.index = d.get<long>("index");
+    s.lost = d.getOrDefault<double>("lost", 0.0);
+    s.fromSolver = true;
+    return s;
+}
+
+std::string isoNow() {
+    std::time_t t = std::time(nullptr);
+    char buf[64];
+    std::strftime(buf, sizeof buf, "%b %d %Y  %H:%M:%S", std::localtime(&t));
+    return buf;
+}
+
+std::string fmtSeconds(double s) {
+    std::ostringstream o;
+    if (s < 120) o << std::fixed << std::setprecision(1) << s << " s";
+    else if (s < 7200) o << std::fixed << std::setprecision(1) << s / 60 << " min";
+    else o << std::fixed << std::setprecision(2) << s / 3600 << " h";
+    return o.str();
+}
+
+}  // namespace
+
+template <int D>
+Real readTimeFolder(const std::string& folder, Particles<D>& p) {
+    Real dp = 0;
+    for (Phase ph : allPhases) {
+        const std::string f = folder + "/" + phaseName(ph);
+        if (!fs::exists(f)) continue;
+        const auto h = readParticleFile<D>(f, p[ph]);
+        if (h.phase != ph) throw InputError(std::string("file holds phase '") + phaseName(h.phase) + "'", f, 0);
+        if (dp == 0) dp = h.spacing;
+        else if (std::abs(h.spacing - dp) > 1e-12 * dp)
+            throw InputError("spacing differs between phase files of one time folder", f, 0);
+    }
+    if (dp == 0) throw InputError("time folder holds no particle file (liquid, solid, wall)", folder, 0);
+    return dp;
+}
+
+template <int D>
+Box<D> readDomain(const std::string& caseDir, const Particles<D>& p, Real h) {
+    Box<D> box;
+    const std::string f = caseDir + "/constant/domain";
+    Vec<D> lo = Vec<D>::Constant(1e300), hi = Vec<D>::Constant(-1e300);
+    for (Phase ph : allPhases)
+        for (const auto& x : p[ph].x) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
+    if (fs::exists(f)) {
+        const Dictionary d = Dictionary::fromFile(f);
+        d.checkKeys({"min", "max", "periodic"});
+        const auto mn = d.get<std::vector<double>>("min"), mx = d.get<std::vector<double>>("max");
+        if (int(mn.size()) != D) d.fail("min", "expected " + std::to_string(D) + " components");
+        if (int(mx.size()) != D) d.fail("max", "expected " + std::to_string(D) + " components");
+        for (int k = 0; k < D; ++k) {
+            box.lo[k] = mn[k]; box.hi[k] = mx[k];
+            if (!(mx[k] > mn[k])) d.fail("max", "must exceed min in every component");
+        }
+        for (const auto& ax : d.getOrDefault<std::vector<std::string>>("periodic", {})) {
+            const int k = ax == "x" ? 0 : ax == "y" ? 1 : ax == "z" ? 2 : -1;
+            if (k < 0 || k >= D) d.fail("periodic", "unknown axis '" + ax + "'; valid choices are: x, y" + std::string(D == 3 ? ", z" : ""));
+            box.periodic[k] = true;
+        }
+        for (Phase ph : allPhases)
+            for (const auto& x : p[ph].x)
+                if (!box.contains(x)) d.fail("min", std::string("a ") + phaseName(ph) + " particle lies outside the domain");
+    } else {
+        // Room for splashes: a quarter of the largest extent on every side.
+        const Real ext = (hi - lo).maxCoeff();
+        box.lo = lo - Vec<D>::Constant(0.25 * ext + 2 * h);
+        box.hi = hi + Vec<D>::Constant(0.25 * ext + 2 * h);
+    }
+    return box;
+}
+
+int caseDimension(const std::string& caseDir, const TimeControl& tc, std::string& startFolder) {
+    double t0 = 0;
+    startFolder = findStartFolder(caseDir, tc, t0);
+    for (Phase ph : allPhases) {
+        const std::string f = caseDir + "/" + startFolder + "/" + phaseName(ph);
+        if (fs::exists(f)) return readParticleHeader(f).dimension;
+    }
+    throw InputError("time folder holds no particle file", caseDir + "/" + startFolder, 0);
+}
+
+template <int D>
+int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
+    using clock = std::chrono::steady_clock;
+    const auto wallStart = clock::now();
+    const std::clock_t cpuStart = std::clock();
+    const std::string caseDir = opt.caseDir;
+    const std::string caseName = fs::absolute(caseDir).lexically_normal().filename().string().empty()
+                                     ? fs::absolute(caseDir).lexically_normal().parent_path().filename().string()
+                                     : fs::absolute(caseDir).lexically_normal().filename().string();
+
+    const Dictionary controlDict = Dictionary::fromFile(caseDir + "/system/controlDict");
+    const TimeControl tc = TimeControl::read(controlDict);
+    if (tc.application != opt.application)
+        std::cout << "Warning: controlDict names application '" << tc.application << "', running " << opt.application << "\n";
+
+    double folderTime = 0;
+    const std::string startName = findStartFolder(caseDir, tc, folderTime);
+    // Refuse to overwrite results of an earlier run (remove them with sphListTimes -rm).
+    for (const auto& [t, n] : listTimeFolders(caseDir))
+        if (t > folderTime)
+            throw InputError("time folder '" + n + "' is later than the start time " + startName +
+                             " and would be overwritten; remove it (sphListTimes -case " + caseDir +
+                             " -rm) or use startFrom latestTime", caseDir + "/system/controlDict", controlDict.lineOf("startFrom"));
+
+    Particles<D> p;
+    const Real dp = readTimeFolder<D>(caseDir + "/" + startName, p);
+    TimeState ts = readTimeState(caseDir + "/" + startName, folderTime);
+    if (ts.value >= tc.endTime)
+        throw InputError("start time " + startName + " is not before endTime " + tc.timeName(tc.endTime), caseDir + "/system/controlDict", controlDict.lineOf("endTime"));
+    auto model = factory(caseDir, dp, p, tc);
+
+    std::vector<std::unique_ptr<FunctionObject<D>>> fos =
+        makeFunctionObjects<D>(controlDict.subDictPtr("functions"), caseDir, startName);
+
+    const std::size_t N0 = p.liquid.size();
+    const double maxLostFraction = 0;  // any lost particle stops the run: walls must not leak
+
+    std::cout << "/*---------------------------------------------------------------------------*\\\n"
+              << "  soilSPH " << "0.1.0" << "  |  " << opt.application << "\n"
+              << "\\*---------------------------------------------------------------------------*/\n"
+              << "Exec   : " << opt.commandLine << "\n"
+              << "Date   : " << isoNow() << "\n"
+              << "Case   : " << fs::absolute(caseDir).lexically_normal().string() << "\n"
+              << "Threads: " << omp_get_max_threads() << " (OpenMP)\n\n"
+              << "Starting from time " << startName << (ts.fromSolver ? " (restart)" : " (initial state)") << "\n"
+              << "Dimension " << D << "D; particles: liquid " << p.liquid.size() << ", solid " << p.solid.size()
+              << ", wall " << p.wall.size() << "\n"
+              << "dp = " << dp << " m, h = " << model->h() << " m\n"
+              << "Schemes: " << model->describe() << "\n";
+    const Box<D>& box = model->domain();
+    std::cout << "Domain: min (" << box.lo.transpose() << ") max (" << box.hi.transpose() << ")";
+    for (int k = 0; k < D; ++k) if (box.periodic[k]) std::cout << ", periodic " << "xyz"[k];
+    std::cout << "\n\n";
+
+    model->initialise(p, !ts.fromSolver);
+
+    fs::create_directories(caseDir + "/VTK");
+    VtkSeries series(caseDir + "/VTK/" + caseName + ".vtk.series", ts.value);
+
+    double t = ts.value;
+    long index = ts.index;
+    double lostTotal = ts.lost;
+    double dtLast = 0;
+    int written = 0;
+    Timers& timers = model->timers();
+
+    auto ctx = [&]() {
+        return SampleContext<D>{p, model->h(), model->kernelRadius(), dp, model->rho0(), model->gravity(), model->kernelValue()};
+    };
+    auto writeVtkNow = [&]() {
+        const std::string file = caseName + "_" + std::to_string(series.nextIndex()) + ".vtk";
+        writeVtk<D>(caseDir + "/VTK/" + file, p, tc.binary, caseName + " time " + tc.timeName(t));
+        series.add(file, t);
+    };
+    auto writeTime = [&]() {
+        Timers::Scope sc(timers, "output");
+        const std::string name = tc.timeName(t);
+        const std::string tmp = caseDir + "/." + name + ".writing";
+        fs::remove_all(tmp);
+        fs::create_directories(tmp);
+        for (Phase ph : allPhases)
+            if (!p[ph].empty()) writeParticleFile<D>(tmp + "/" + phaseName(ph), p[ph], dp, tc.binary);
+        {
+            std::ofstream tf(tmp + "/time");
+            tf << "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       dictionary;\n    object      time;\n}\n"
+               << std::setprecision(17) << "value       " << t << ";\nname        \"" << name << "\";\nindex       " << index
+               << ";\ndeltaT      " << dtLast << ";\nlost        " << lostTotal << ";\n";
+        }
+        // Rename last so a crash mid-write never leaves a half time folder.
+        fs::remove_all(caseDir + "/" + name);
+        fs::rename(tmp, caseDir + "/" + name);
+        writeVtkNow();
+        ++written;
+        if (tc.purgeWrite > 0) {
+            auto times = listTimeFolders(caseDir);
+            // Keep the initial folder and the newest purgeWrite solver folders.
+            std::vector<std::pair<double, std::string>> solverTimes;
+            for (auto& e : times) if (fs::exists(caseDir + "/" + e.second + "/time")) solverTimes.push_back(e);
+            for (std::size_t k = 0; k + tc.purgeWrite < solverTimes.size(); ++k) fs::remove_all(caseDir + "/" + solverTimes[k].second);
+        }
+    };
+    auto densityRange = [&]() {
+        Real lo = 1e300, hi = -1e300, vmax = 0;
+        for (std::size_t i = 0; i < p.liquid.size(); ++i) {
+            lo = std::min(lo, p.liquid.rho[i]); hi = std::max(hi, p.liquid.rho[i]);
+            vmax = std::max(vmax, p.liquid.v[i].norm());
+        }
+        return std::array<Real, 3>{lo / model->rho0(), hi / model->rho0(), vmax};
+    };
+
+    // Initial VTK frame so the series starts at the start time.
+    if (!ts.fromSolver || series.nextIndex() == 0) writeVtkNow();
+    for (auto& fo : fos) if (fo->due(t, index, true)) fo->execute(ctx(), t);
+
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+
+    std::cout << "Starting time loop\n\n";
+    double nextWrite = tc.writeControl == TimeControl::WriteControl::timeStep ? 0 : tc.nextWriteTime(t);
+    const double tEps = 1e-12 * std::max(1.0, tc.endTime);
+    StepLimit lim;
+    while (t < tc.endTime - tEps) {
+        lim = model->stableStep(p);
+        double dt = tc.adjustTimeStep ? std::min<double>(lim.dt, tc.maxDeltaT) : tc.deltaT;
+        double tTarget = -1;  // exact time to land on, so writes fall on round times
+        if (tc.writeControl == TimeControl::WriteControl::adjustableRunTime) {
+            if (t + dt >= nextWrite - tEps) { dt = nextWrite - t; tTarget = nextWrite; }
+            else if (t + 2 * dt > nextWrite) dt = 0.5 * (nextWrite - t);  // no sliver step before a write
+        }
+        if (t + dt >= tc.endTime - tEps) { dt = tc.endTime - t; tTarget = tc.endTime; }
+
+        StepReport<D> rep;
+        model->step(p, dt, index, rep);
+        ++index;
+        t = tTarget >= 0 ? tTarget : t + dt;
+        dtLast = dt;
+
+        if (rep.nonFinite || !rep.lost.empty()) {
+            if (!rep.lost.empty()) {
+                lostTotal += double(rep.lost.size());
+                writeVtk<D>(caseDir + "/VTK/" + caseName + "_lost_" + std::to_string(index) + ".vtk", rep.lost, false, "lost particles");
+            }
+            if (rep.nonFinite || lostTotal > maxLostFraction * double(N0)) {
+                std::ostringstream why;
+                if (rep.nonFinite)
+                    why << "non-finite position or velocity of particle " << rep.badId << " near (" << rep.badPosition.transpose() << ")";
+                else
+                    why << rep.lost.size() << " liquid particle(s) left the domain (first id " << rep.lost.id.front()
+                        << " at (" << rep.lost.x.front().transpose() << ")); see VTK/" << caseName << "_lost_" << index << ".vtk";
+                const auto times = listTimeFolders(caseDir);
+                std::cout << "\n--> soilSPH FATAL: simulation blew up\n"
+                          << "    Time = " << tc.timeName(t) << ", step " << index << ", deltaT = " << dt << " (" << lim.limiter << ")\n"
+                          << "    Reason: " << why.str() << "\n"
+                          << "    Last good time folder kept: " << (times.empty() ? "none" : times.back().second) << "\n"
+                          << "    Try a smaller maxCo, a higher c0, or check walls and the domain.\n";
+                writeVtk<D>(caseDir + "/VTK/" + caseName + "_blowup.vtk", p, false, "state at blow-up");
+                std::cout << "    State at blow-up written to VTK/" << caseName << "_blowup.vtk\n" << std::flush;
+                return 2;
+            }
+        }
+
+        for (auto& fo : fos)
+            if (fo->due(t, index, false)) { Timers::Scope sc(timers, "function objects"); fo->execute(ctx(), t); }
+
+        const bool stop = stopSignal != 0;
+        bool writeNow = stop || t >= tc.endTime - tEps;
+        if (tc.writeControl == TimeControl::WriteControl::timeStep) writeNow |= index % long(tc.writeInterval) == 0;
+        else writeNow |= t >= nextWrite - tEps;
+
+        if (index % tc.logInterval == 0 || writeNow) {
+            const double wall = std::chrono::duration<double>(clock::now() - wallStart).count();
+            std::cout << "Time = " << tc.timeName(t) << "\n"
+                      << "deltaT = " << dt << "  (limited by " << (tc.adjustTimeStep ? lim.limiter : "fixed deltaT") << ")  step " << index << "\n"
+                      << "ExecutionTime = " << std::fixed << std::setprecision(2) << double(std::clock() - cpuStart) / CLOCKS_PER_SEC
+                      << " s  ClockTime = " << wall << " s\n" << std::defaultfloat << "\n";
+        }
+        if (writeNow) {
+            writeTime();
+            for (auto& fo : fos) if (fo->due(t, index, true)) fo->execute(ctx(), t);
+            const double wall = std::chrono::duration<double>(clock::now() - wallStart).count();
+            const double frac = (t - ts.value) / (tc.endTime - ts.value);
+            const auto r = densityRange();
+            std::cout << "Writing time " << tc.timeName(t) << ": " << std::fixed << std::setprecision(1) << 100 * t / tc.endTime
+                      << " %, estimated finish in " << fmtSeconds(frac > 0 ? wall * (1 - frac) / frac : 0.0) << std::defaultfloat
+                      << ", max|u| = " << r[2] << " m/s, rho/rho0 in [" << r[0] << ", " << r[1] << "], particles lost "
+                      << lostTotal << "\n\n" << std::flush;
+            if (tc.writeControl != TimeControl::WriteControl::timeStep) nextWrite = tc.nextWriteTime(t);
+        }
+        if (stop) {
+            std::cout << "Signal " << int(stopSignal) << " received: state written at time " << tc.timeName(t) << "; stopping.\n";
+            break;
+        }
+    }
+
+    const double wall = std::chrono::duration<double>(clock::now() - wallStart).count();
+    std::cout << "Timing breakdown (wall clock):\n";
+    double accounted = 0;
+    for (const auto& [name, s] : timers.entries()) {
+        std::cout << "    " << std::left << std::setw(20) << name << std::right << std::fixed << std::setprecision(2)
+                  << std::setw(10) << s << " s  " << std::setw(5) << std::setprecision(1) << 100 * s / wall << " %\n" << std::defaultfloat;
+        accounted += s;
+    }
+    const double steps = double(index - ts.index);
+    std::cout << "    " << std::left << std::setw(20) << "other" << std::right << std::fixed << std::setprecision(2) << std::setw(10)
+              << wall - accounted << " s\n" << std::defaultfloat
+              << "Steps " << long(steps) << ", particle-steps/s " << (wall > 0 ? steps * double(p.liquid.size()) / wall : 0) << "\n\n"
+              << "ExecutionTime = " << std::fixed << std::setprecision(2) << double(std::clock() - cpuStart) / CLOCKS_PER_SEC
+              << " s  ClockTime = " << wall << " s\n\nEnd\n" << std::defaultfloat;
+    return 0;
+}
+
+template int runCase<2>(const RunOptions&, const ModelFactory<2>&);
+template int runCase<3>(const RunOptions&, const ModelFactory<3>&);
+template Real readTimeFolder<2>(const std::string&, Particles<2>&);
+template Real readTimeFolder<3>(const std::string&, Particles<3>&);
+template Box<2> readDomain<2>(const std::string&, const Particles<2>&, Real);
+template Box<3> readDomain<3>(const std::string&, const Particles<3>&, Real);
+
+}  // namespace sph

@@ -1,0 +1,185 @@
+#pragma once
+// Weakly compressible SPH liquid with Adami walls (MODEL.md §3, §8), integrated
+// with kick-drift-kick (velocity Verlet): one force evaluation per step.
+#include "sph/liquid/DensityLoops.hpp"
+#include "sph/liquid/LiquidProperties.hpp"
+#include "sph/liquid/MomentumLoop.hpp"
+#include "sph/solver/Schemes.hpp"
+#include "sph/solver/StepModel.hpp"
+#include "sph/walls/AdamiWall.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace sph {
+
+template <int D, class K>
+class LiquidModel : public StepModel<D> {
+public:
+    LiquidModel(const Schemes& s, const LiquidProperties& lp, const Vec<D>& g, const Box<D>& box, Real dp)
+        : s_(s), lp_(lp), g_(g), box_(box), dp_(dp), kernel_(s.hCoeff * dp) {
+        liqCells_.setGrid(box_, kernel_.radius());
+        wallCells_.setGrid(box_, kernel_.radius());
+        dens_ = {s.delta, kernel_.h(), lp.eos.c0, lp.eos.rho0, g};
+        mom_ = {lp.mu, s.alpha, lp.eos.c0, kernel_.h(), g};
+    }
+
+    std::string describe() const override { return s_.summary(); }
+    Real h() const override { return kernel_.h(); }
+    Real kernelRadius() const override { return kernel_.radius(); }
+    std::function<Real(Real)> kernelValue() const override { K k = kernel_; return [k](Real r) { return k.W(r); }; }
+    Real rho0() const override { return lp_.eos.rho0; }
+    Vec<D> gravity() const override { return g_; }
+    const Box<D>& domain() const override { return box_; }
+
+    void initialise(Particles<D>& p, bool freshStart) override {
+        wallCells_.build(p.wall.x);  // walls are fixed: their cells are built once
+        wallVolume_.resize(p.wall.size());
+        for (std::size_t w = 0; w < p.wall.size(); ++w) wallVolume_[w] = p.wall.m[w] / lp_.eos.rho0;
+        liqCells_.build(p.liquid.x);
+        if (freshStart) {
+            if (s_.density == DensityMethod::summation) summationDensity<D, K>(p.liquid, liqCells_, p.wall, wallCells_, kernel_);
+            pressures(p);
+            adamiWallState<D, K>(p.wall, p.liquid, liqCells_, kernel_, lp_.eos, g_);
+            forces(p);
+        } else {
+            // Wall ghost velocities are not stored; the rest of the state is.
+            adamiWallState<D, K>(p.wall, p.liquid, liqCells_, kernel_, lp_.eos, g_);
+        }
+    }
+
+    StepLimit stableStep(const Particles<D>& p) const override {
+        Real v2 = 0, a2 = 0;
+        const auto& L = p.liquid;
+        const long N = static_cast<long>(L.size());
+#pragma omp parallel for reduction(max : v2, a2)
+        for (long i = 0; i < N; ++i) {
+            v2 = std::max(v2, L.v[i].squaredNorm());
+            a2 = std::max(a2, L.a[i].squaredNorm());
+        }
+        const Real h = kernel_.h();
+        StepLimit lim{maxCo_ * h / (lp_.eos.c0 + std::sqrt(v2)), "acoustic"};
+        if (lp_.mu > 0) {
+            const Real dv = s_.viscousFactor * h * h / lp_.nu();
+            if (dv < lim.dt) lim = {dv, "viscous"};
+        }
+        if (a2 > 0) {
+            const Real da = s_.forceFactor * std::sqrt(h / std::sqrt(a2));
+            if (da < lim.dt) lim = {da, "force"};
+        }
+        return lim;
+    }
+    void setMaxCo(Real c) { maxCo_ = c; }
+
+    void step(Particles<D>& p, Real dt, long index, StepReport<D>& rep) override {
+        auto& L = p.liquid;
+        {
+            typename Timers::Scope t(this->timers_, "integration");
+            kickDrift(L, dt, rep);
+            if (rep.nonFinite) return;
+        }
+        {
+            typename Timers::Scope t(this->timers_, "neighbour search");
+            liqCells_.build(L.x);
+            if (s_.reorderInterval > 0 && index % s_.reorderInterval == 0) {
+                // Cell order keeps neighbours close in memory.
+                L.permute(liqCells_.order());
+                liqCells_.build(L.x);
+            }
+        }
+        {
+            typename Timers::Scope t(this->timers_, "density");
+            if (s_.density == DensityMethod::summation) {
+                summationDensity<D, K>(L, liqCells_, p.wall, wallCells_, kernel_);
+            } else {
+                continuityDispatch(p);
+                const long N = static_cast<long>(L.size());
+#pragma omp parallel for schedule(static)
+                for (long i = 0; i < N; ++i) L.rho[i] += dt * L.drho[i];
+            }
+            pressures(p);
+        }
+        {
+            typename Timers::Scope t(this->timers_, "walls");
+            adamiWallState<D, K>(p.wall, L, liqCells_, kernel_, lp_.eos, g_);
+        }
+        {
+            typename Timers::Scope t(this->timers_, "forces");
+            forces(p);
+        }
+        {
+            typename Timers::Scope t(this->timers_, "integration");
+            const long N = static_cast<long>(L.size());
+            const Real hdt = Real(0.5) * dt;
+#pragma omp parallel for schedule(static)
+            for (long i = 0; i < N; ++i) L.v[i] += hdt * L.a[i];
+        }
+    }
+
+private:
+    void kickDrift(ParticleSet<D>& L, Real dt, StepReport<D>& rep) {
+        const long N = static_cast<long>(L.size());
+        const Real hdt = Real(0.5) * dt;
+        long outside = 0, bad = 0;
+#pragma omp parallel for schedule(static) reduction(+ : outside, bad)
+        for (long i = 0; i < N; ++i) {
+            L.v[i] += hdt * L.a[i];
+            L.x[i] += dt * L.v[i];
+            box_.wrap(L.x[i]);
+            if (!L.x[i].allFinite() || !L.v[i].allFinite()) ++bad;
+            else if (!box_.contains(L.x[i])) ++outside;
+        }
+        if (bad) {
+            for (long i = 0; i < N; ++i)
+                if (!L.x[i].allFinite() || !L.v[i].allFinite()) { rep.nonFinite = true; rep.badId = L.id[i]; rep.badPosition = L.x[i]; return; }
+        }
+        if (outside) {
+            std::vector<char> drop(N, 0);
+            std::vector<std::uint32_t> lostIdx;
+            for (long i = 0; i < N; ++i)
+                if (!box_.contains(L.x[i])) { drop[i] = 1; lostIdx.push_back(std::uint32_t(i)); }
+            ParticleSet<D> lost = L;
+            lost.permute(lostIdx);
+            lost.resize(lostIdx.size());
+            rep.lost.append(lost);
+            L.erase(drop);
+        }
+    }
+
+    void pressures(Particles<D>& p) {
+        auto& L = p.liquid;
+        const long N = static_cast<long>(L.size());
+#pragma omp parallel for schedule(static)
+        for (long i = 0; i < N; ++i) L.p[i] = lp_.eos.pressure(L.rho[i]);
+    }
+
+    void continuityDispatch(Particles<D>& p) {
+        switch (s_.diffusion) {
+            case DensityDiffusion::none: continuityRate<D, K, DensityDiffusion::none>(p.liquid, liqCells_, p.wall, wallVolume_, wallCells_, kernel_, dens_); break;
+            case DensityDiffusion::Molteni: continuityRate<D, K, DensityDiffusion::Molteni>(p.liquid, liqCells_, p.wall, wallVolume_, wallCells_, kernel_, dens_); break;
+            case DensityDiffusion::Fourtakas: continuityRate<D, K, DensityDiffusion::Fourtakas>(p.liquid, liqCells_, p.wall, wallVolume_, wallCells_, kernel_, dens_); break;
+        }
+    }
+
+    void forces(Particles<D>& p) {
+        switch (s_.viscosity) {
+            case Viscosity::laminar: liquidAcceleration<D, K, Viscosity::laminar>(p.liquid, liqCells_, p.wall, wallVolume_, wallCells_, kernel_, mom_); break;
+            case Viscosity::artificial: liquidAcceleration<D, K, Viscosity::artificial>(p.liquid, liqCells_, p.wall, wallVolume_, wallCells_, kernel_, mom_); break;
+            case Viscosity::laminarArtificial: liquidAcceleration<D, K, Viscosity::laminarArtificial>(p.liquid, liqCells_, p.wall, wallVolume_, wallCells_, kernel_, mom_); break;
+        }
+    }
+
+    Schemes s_;
+    LiquidProperties lp_;
+    Vec<D> g_;
+    Box<D> box_;
+    Real dp_;
+    K kernel_;
+    Real maxCo_ = 0.25;
+    CellList<D> liqCells_, wallCells_;
+    std::vector<Real> wallVolume_;  // m/rho0: the lattice volume of each wall particle
+    DensityParams<D> dens_;
+    MomentumParams<D> mom_;
+};
+
+}  // namespace sph

@@ -1,0 +1,35 @@
+#pragma once
+// system/sphSchemes: the per-case numerical choices. Each choice is an enum
+// here and becomes a template argument once per loop (see solver/Dispatch.hpp).
+#include "sph/core/Types.hpp"
+
+#include <string>
+#include <vector>
+
+namespace sph {
+
+class Dictionary;
+
+enum class DensityMethod { continuity, summation };
+enum class DensityDiffusion { none, Molteni, Fourtakas };
+enum class Viscosity { laminar, artificial, laminarArtificial };
+
+struct Schemes {
+    std::string kernel = "WendlandC2";
+    Real hCoeff = 1.3;                     // h = hCoeff * dp
+    DensityMethod density = DensityMethod::continuity;
+    DensityDiffusion diffusion = DensityDiffusion::Fourtakas;
+    Real delta = 0.1;                      // delta-SPH coefficient
+    Viscosity viscosity = Viscosity::laminar;
+    Real alpha = 0.0;                      // artificial viscosity coefficient
+    std::string wallModel = "Adami";
+    std::string integrator = "kickDriftKick";
+    Real viscousFactor = 0.125;            // dt <= viscousFactor h^2/nu
+    Real forceFactor = 0.25;               // dt <= forceFactor sqrt(h/|a|max)
+    int reorderInterval = 20;              // steps between cell-order sorts of the moving particles
+
+    static Schemes read(const Dictionary& d, const std::vector<std::string>& kernelNames);
+    std::string summary() const;
+};
+
+}  // namespace sph

@@ -1,0 +1,50 @@
+#pragma once
+// What a solver's physics offers the time loop. One virtual call per step;
+// the pair loops behind it are templates chosen once (see LiquidModel).
+#include "sph/core/Timers.hpp"
+#include "sph/neighbours/CellList.hpp"
+#include "sph/particles/ParticleSet.hpp"
+
+#include <functional>
+#include <string>
+
+namespace sph {
+
+struct StepLimit {
+    Real dt = 0;
+    const char* limiter = "";  // which limit set the step: acoustic | viscous | force
+};
+
+template <int D>
+struct StepReport {
+    bool nonFinite = false;         // NaN/Inf position or velocity: blow-up
+    Label badId = -1;               // first offending particle
+    Vec<D> badPosition = Vec<D>::Zero();
+    ParticleSet<D> lost{Phase::liquid};  // particles that left the domain this step
+};
+
+template <int D>
+class StepModel {
+public:
+    virtual ~StepModel() = default;
+    virtual std::string describe() const = 0;
+    // Computes what the saved state does not hold (wall state, cells); on a fresh
+    // start from the pre-processor also density/pressure/acceleration.
+    virtual void initialise(Particles<D>& p, bool freshStart) = 0;
+    virtual StepLimit stableStep(const Particles<D>& p) const = 0;
+    virtual void step(Particles<D>& p, Real dt, long index, StepReport<D>& report) = 0;
+
+    virtual Real h() const = 0;
+    virtual Real kernelRadius() const = 0;
+    virtual std::function<Real(Real)> kernelValue() const = 0;
+    virtual Real rho0() const = 0;
+    virtual Vec<D> gravity() const = 0;
+    virtual const Box<D>& domain() const = 0;
+
+    Timers& timers() { return timers_; }
+
+protected:
+    Timers timers_;
+};
+
+}  // namespace sph

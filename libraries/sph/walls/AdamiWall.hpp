@@ -1,0 +1,41 @@
+#pragma once
+// Generalised wall boundary of Adami, Hu & Adams (2012), MODEL.md §8: wall
+// particles take the pressure extrapolated from the liquid plus the hydrostatic
+// part (g - a_w).sum rho_f r_wf W, which gives the correct pressure at the wall
+// (check C1), and a mirrored velocity 2 v_w - <v_f> for no-slip viscosity.
+#include "sph/liquid/TaitEOS.hpp"
+#include "sph/neighbours/CellList.hpp"
+#include "sph/particles/ParticleSet.hpp"
+
+namespace sph {
+
+template <int D, class K>
+void adamiWallState(ParticleSet<D>& wall, const ParticleSet<D>& liq, const CellList<D>& liqCells,
+                    const K& kernel, const TaitEOS& eos, const Vec<D>& g) {
+    const Real R = kernel.radius();
+    const long N = static_cast<long>(wall.size());
+#pragma omp parallel for schedule(static)
+    for (long w = 0; w < N; ++w) {
+        Real sumW = 0, sumP = 0;
+        Vec<D> sumRhoR = Vec<D>::Zero(), sumV = Vec<D>::Zero();
+        liqCells.forNeighbours(wall.x[w], liq.x, R, [&](std::uint32_t f, const Vec<D>& xwf, Real r2) {
+            const Real W = kernel.W(std::sqrt(r2));
+            sumW += W;
+            sumP += liq.p[f] * W;
+            sumRhoR += (liq.rho[f] * W) * xwf;
+            sumV += W * liq.v[f];
+        });
+        if (sumW > 0) {
+            // Wall acceleration is a_w (zero for fixed walls; kept for moving blades later).
+            wall.p[w] = (sumP + (g - wall.a[w]).dot(sumRhoR)) / sumW;
+            wall.rho[w] = eos.density(wall.p[w]);
+            wall.vb[w] = 2 * wall.v[w] - sumV / sumW;
+        } else {
+            wall.p[w] = 0;
+            wall.rho[w] = eos.rho0;
+            wall.vb[w] = wall.v[w];
+        }
+    }
+}
+
+}  // namespace sph
