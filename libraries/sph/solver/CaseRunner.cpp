@@ -325,7 +325,8 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
             const auto r = densityRange();
             std::cout << "Writing time " << tc.timeName(t) << ": " << std::fixed << std::setprecision(1) << 100 * t / tc.endTime
                       << " %, estimated finish in " << fmtSeconds(frac > 0 ? wall * (1 - frac) / frac : 0.0) << std::defaultfloat
-                      << ", max|u| = " << r[2] << " m/s, rho/rho0 in [" << r[0] << ", " << r[1] << "], particles lost "
+                      << std::setprecision(4) << ", max|u| = " << r[2] << " m/s, rho/rho0 in [" << std::fixed << r[0] << ", " << r[1]
+                      << std::defaultfloat << "], particles lost "
                       << lostTotal << "\n\n" << std::flush;
             if (tc.writeControl != TimeControl::WriteControl::timeStep) nextWrite = tc.nextWriteTime(t);
         }

@@ -11,7 +11,7 @@ Schemes Schemes::read(const Dictionary& d, const std::vector<std::string>& kerne
                  "integrator", "timeStep", "reorderInterval"});
     Schemes s;
     s.kernel = d.getWord("kernel", kernelNames);
-    s.hCoeff = d.found("smoothingLength") ? d.getInRange("smoothingLength", 0.5, 4.0) : 1.3;
+    s.hCoeff = d.found("smoothingLength") ? d.getInRange("smoothingLength", 0.5, 4.0) : 1.5;
     s.density = d.getWordOrDefault("densityMethod", {"continuity", "summation"}, "continuity") == "summation"
                     ? DensityMethod::summation : DensityMethod::continuity;
     if (const Dictionary* dd = d.subDictPtr("densityDiffusion")) {

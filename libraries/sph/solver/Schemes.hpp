@@ -16,7 +16,9 @@ enum class Viscosity { laminar, artificial, laminarArtificial };
 
 struct Schemes {
     std::string kernel = "WendlandC2";
-    Real hCoeff = 1.3;                     // h = hCoeff * dp
+    // h = hCoeff dp. 1.5 with Wendland C2 makes the discrete gradient of a linear
+    // field on the square lattice exact to 0.3 % (1.3 gives 2.6 %: check C1 fails).
+    Real hCoeff = 1.5;
     DensityMethod density = DensityMethod::continuity;
     DensityDiffusion diffusion = DensityDiffusion::Fourtakas;
     Real delta = 0.1;                      // delta-SPH coefficient
