@@ -9,3 +9,4 @@ target_compile_definitions(sphTests PRIVATE SPH_BIN_DIR="${CMAKE_BINARY_DIR}/bin
                                             SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 vtk_module_autoinit(TARGETS sphTests MODULES ${VTK_LIBRARIES})
 catch_discover_tests(sphTests PROPERTIES LABELS unit)
+target_link_libraries(sphTests PRIVATE sphGeometry)

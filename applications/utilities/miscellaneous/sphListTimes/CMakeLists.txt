@@ -1,0 +1,2 @@
+add_executable(sphListTimes sphListTimes.cpp)
+target_link_libraries(sphListTimes PRIVATE sphCore)

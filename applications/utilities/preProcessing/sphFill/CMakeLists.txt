@@ -1,0 +1,2 @@
+add_executable(sphFill sphFill.cpp FillCase.cpp)
+target_link_libraries(sphFill PRIVATE sphGeometry)

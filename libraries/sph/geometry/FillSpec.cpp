@@ -1,0 +1,88 @@
+#include "sph/geometry/FillSpec.hpp"
+
+#include "sph/geometry/Shape.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sph {
+
+bool FillSpec::needsLiquidProperties() const {
+    return std::any_of(regions.begin(), regions.end(), [](const RegionSpec& r) { return r.phase != Phase::solid; });
+}
+
+bool FillSpec::needsGravity() const {
+    return std::any_of(regions.begin(), regions.end(), [](const RegionSpec& r) { return r.hydrostatic; });
+}
+
+int defaultWallLayers(Real smoothingLength) {
+    return std::max(1, static_cast<int>(std::ceil(2 * smoothingLength - 1e-9)));
+}
+
+namespace {
+
+// Names the time-folder format already uses for the standard fields.
+bool reservedField(const std::string& n) {
+    static const std::vector<std::string> names{"id", "position", "velocity", "acceleration",
+                                                "density", "mass", "pressure"};
+    return std::find(names.begin(), names.end(), n) != names.end();
+}
+
+RegionSpec readRegion(const Dictionary& r, const std::string& name, int dim) {
+    RegionSpec s;
+    s.name = name;
+    s.dict = r;
+    s.shape = r.getWord("shape", shapeNames());
+    const std::string phase = r.getWord("phase", {"liquid", "solid", "wall"});
+    s.phase = phase == "liquid" ? Phase::liquid : phase == "solid" ? Phase::solid : Phase::wall;
+    s.mode = r.getWord("mode", {"fill", "wallLayers"}) == "fill" ? FillMode::fill : FillMode::wallLayers;
+    s.keep = r.getOrDefault<bool>("keep", false);
+    s.hydrostatic = r.getOrDefault<bool>("hydrostatic", false);
+    if (s.hydrostatic && s.phase != Phase::liquid) r.fail("hydrostatic", "is only for liquid regions");
+    if (s.hydrostatic && s.mode != FillMode::fill) r.fail("hydrostatic", "needs mode fill");
+    s.velocity = r.getOrDefault<std::vector<double>>("velocity", std::vector<double>(dim, 0.0));
+    if (int(s.velocity.size()) != dim)
+        r.fail("velocity", "expected " + std::to_string(dim) + " components (the case is " + std::to_string(dim) +
+                               "D), got " + std::to_string(s.velocity.size()));
+    if (s.phase == Phase::solid) s.density = r.getPositive("density");
+    else if (r.found("density"))
+        r.fail("density", "is only for solid regions; liquid and wall particles take rho0 from constant/liquidProperties");
+    if (const Dictionary* f = r.subDictPtr("fields")) {
+        for (const auto& k : f->keys()) {
+            if (f->isDict(k)) f->fail(k, "expected a number (the field's initial value)");
+            if (reservedField(k)) f->fail(k, "is a standard particle field; choose another name");
+            s.fields.emplace_back(k, f->get<double>(k));
+        }
+    } else if (r.found("fields")) {
+        r.fail("fields", "expected a sub-dictionary { name value; ... }");
+    }
+    return s;
+}
+
+}  // namespace
+
+FillSpec readFillSpec(const Dictionary& d, Real smoothingLength) {
+    d.checkKeys({"dimension", "dp", "wallLayers", "regions"});
+    FillSpec s;
+    s.dimension = d.get<int>("dimension");
+    if (s.dimension != 2 && s.dimension != 3) d.fail("dimension", "must be 2 or 3");
+    s.dp = d.getPositive("dp");
+    if (d.found("wallLayers")) {
+        s.wallLayers = d.get<int>("wallLayers");
+        if (s.wallLayers < 1) d.fail("wallLayers", "must be >= 1");
+    } else {
+        s.wallLayers = defaultWallLayers(smoothingLength);
+    }
+    if (!d.isDict("regions"))
+        d.fail("regions", d.found("regions") ? "expected a sub-dictionary of regions { name { shape ...; } ... }"
+                                             : "is missing: give at least one region");
+    const Dictionary& regions = d.subDict("regions");
+    for (const auto& name : regions.keys()) {
+        if (!regions.isDict(name)) regions.fail(name, "expected a region sub-dictionary { shape ...; phase ...; mode ...; }");
+        s.regions.push_back(readRegion(regions.subDict(name), name, s.dimension));
+    }
+    if (s.regions.empty()) throw d.errorAt("regions", "regions is empty: give at least one region");
+    return s;
+}
+
+}  // namespace sph

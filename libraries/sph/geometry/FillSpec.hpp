@@ -1,0 +1,46 @@
+#pragma once
+// system/fillDict, read and checked: the lattice spacing, the wall thickness
+// and the ordered regions. Shape parameters stay in each region's dictionary
+// (read by makeShape once the dimension is known).
+#include "sph/core/Types.hpp"
+#include "sph/dictionary/Dictionary.hpp"
+#include "sph/solver/Schemes.hpp"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace sph {
+
+enum class FillMode { fill, wallLayers };
+
+struct RegionSpec {
+    std::string name;
+    Dictionary dict;                 // the region's entries, for shapes and file:line errors
+    std::string shape;
+    Phase phase = Phase::liquid;
+    FillMode mode = FillMode::fill;
+    bool keep = false;               // yield to earlier regions instead of replacing their particles
+    bool hydrostatic = false;        // liquid only: start at rest under gravity
+    std::vector<double> velocity;    // `dimension` components
+    Real density = 0;                // solid only (liquid and wall use rho0)
+    std::vector<std::pair<std::string, Real>> fields;  // extra per-particle scalars
+};
+
+struct FillSpec {
+    int dimension = 2;
+    Real dp = 0;
+    int wallLayers = 3;
+    std::vector<RegionSpec> regions;
+
+    bool needsLiquidProperties() const;  // any liquid or wall region
+    bool needsGravity() const;           // any hydrostatic region
+};
+
+// Enough layers for the kernel support 2h, h = smoothingLength * dp.
+int defaultWallLayers(Real smoothingLength);
+
+// `smoothingLength` (system/sphSchemes, h/dp) sets the default wallLayers.
+FillSpec readFillSpec(const Dictionary& fillDict, Real smoothingLength = Schemes{}.hCoeff);
+
+}  // namespace sph
