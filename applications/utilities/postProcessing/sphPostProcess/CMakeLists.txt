@@ -1,0 +1,2 @@
+add_executable(sphPostProcess sphPostProcess.cpp)
+target_link_libraries(sphPostProcess PRIVATE sphCore)
