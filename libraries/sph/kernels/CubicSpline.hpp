@@ -33,6 +33,10 @@ public:
         return 0;
     }
 
+    // Same kernel for a pair smoothing length h (adaptive h, MODEL.md §9 target at low n).
+    static Real W(Real r, Real h) { return CubicSpline(h).W(r); }
+    static Real F(Real r, Real h) { return CubicSpline(h).F(r); }
+
 private:
     Real h_, invH_, sigma_;
 };

@@ -33,6 +33,10 @@ public:
         return Real(-5) * sigma_ * t * t * t * invH_ * invH_;
     }
 
+    // Same kernel for a pair smoothing length h (adaptive h, MODEL.md §9 target at low n).
+    static Real W(Real r, Real h) { return WendlandC2(h).W(r); }
+    static Real F(Real r, Real h) { return WendlandC2(h).F(r); }
+
 private:
     Real h_, invH_, sigma_;
 };

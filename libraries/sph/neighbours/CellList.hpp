@@ -17,6 +17,18 @@ struct Box {
     Vec<D> lo = Vec<D>::Zero();
     Vec<D> hi = Vec<D>::Zero();
     std::array<bool, D> periodic{};
+    // Open faces (2d: min side, 2d+1: max side of axis d): particles leaving
+    // through them are removed as outflow, not reported as lost.
+    std::array<bool, 2 * D> outflow{};
+    bool leavesThroughOutflow(const Vec<D>& x) const {
+        bool any = false;
+        for (int d = 0; d < D; ++d) {
+            if (periodic[d]) continue;
+            if (x[d] < lo[d]) { if (!outflow[2 * d]) return false; any = true; }
+            if (x[d] > hi[d]) { if (!outflow[2 * d + 1]) return false; any = true; }
+        }
+        return any;
+    }
     bool contains(const Vec<D>& x) const {
         for (int d = 0; d < D; ++d)
             if (!periodic[d] && (x[d] < lo[d] || x[d] > hi[d])) return false;
@@ -42,8 +54,10 @@ public:
         for (int d = 0; d < D; ++d) {
             const Real L = box.hi[d] - box.lo[d];
             int n = std::max(1, static_cast<int>(std::floor(L / minCellSize)));
-            // A periodic axis needs >= 3 cells or a cell would be visited twice.
-            if (box.periodic[d] && n < 3) n = 3;
+            // Cells must not be smaller than minCellSize, periodic axes included:
+            // with 1 or 2 cells on a periodic axis a cell is visited once per image
+            // shift (different shifts, so no pair twice), whereas forcing 3 cells
+            // on an axis shorter than 3 minCellSize made them too small and lost pairs.
             n_[d] = n;
             size_[d] = L / n;
             inv_[d] = 1 / size_[d];
@@ -85,22 +99,26 @@ public:
                 if (r2 < r2max) f(j, xij, r2);
             }
         };
+        // Cells as far as r reaches (one ring when r <= cell size; more for
+        // particles whose smoothing length exceeds the grid's, e.g. adaptive h).
+        std::array<int, D> k;
+        for (int d = 0; d < D; ++d) k[d] = std::max(1, static_cast<int>(std::ceil(r * inv_[d] - Real(1e-9))));
         std::array<int, D> nc;
         Vec<D> shift;
         if constexpr (D == 2) {
-            for (int oy = -1; oy <= 1; ++oy) {
+            for (int oy = -k[1]; oy <= k[1]; ++oy) {
                 if (!axis(c[1] + oy, 1, nc[1], shift[1])) continue;
-                for (int ox = -1; ox <= 1; ++ox) {
+                for (int ox = -k[0]; ox <= k[0]; ++ox) {
                     if (!axis(c[0] + ox, 0, nc[0], shift[0])) continue;
                     visit(nc[0] + n_[0] * nc[1], shift);
                 }
             }
         } else {
-            for (int oz = -1; oz <= 1; ++oz) {
+            for (int oz = -k[2]; oz <= k[2]; ++oz) {
                 if (!axis(c[2] + oz, 2, nc[2], shift[2])) continue;
-                for (int oy = -1; oy <= 1; ++oy) {
+                for (int oy = -k[1]; oy <= k[1]; ++oy) {
                     if (!axis(c[1] + oy, 1, nc[1], shift[1])) continue;
-                    for (int ox = -1; ox <= 1; ++ox) {
+                    for (int ox = -k[0]; ox <= k[0]; ++ox) {
                         if (!axis(c[0] + ox, 0, nc[0], shift[0])) continue;
                         visit(nc[0] + n_[0] * (nc[1] + std::size_t(n_[1]) * nc[2]), shift);
                     }
@@ -127,9 +145,10 @@ private:
         shift = 0;
         if (k >= 0 && k < n_[d]) { out = k; return true; }
         if (!box_.periodic[d]) return false;
-        const Real L = box_.hi[d] - box_.lo[d];
-        if (k < 0) { out = k + n_[d]; shift = -L; }
-        else { out = k - n_[d]; shift = L; }
+        // Periodic image q periods away (several when the reach spans the box).
+        const int q = k >= 0 ? k / n_[d] : -((-k + n_[d] - 1) / n_[d]);
+        out = k - q * n_[d];
+        shift = q * (box_.hi[d] - box_.lo[d]);
         return true;
     }
 

@@ -48,6 +48,7 @@ struct TimeState {
     double value = 0;
     long index = 0;
     double lost = 0;
+    double outflow = 0;
     bool fromSolver = false;   // false: a pre-processor's 0/
 };
 
@@ -60,6 +61,7 @@ TimeState readTimeState(const std::string& folder, double folderTime) {
     s.value = d.get<double>("value");
     s.index = d.get<long>("index");
     s.lost = d.getOrDefault<double>("lost", 0.0);
+    s.outflow = d.getOrDefault<double>("outflow", 0.0);
     s.fromSolver = true;
     return s;
 }
@@ -106,13 +108,20 @@ Box<D> readDomain(const std::string& caseDir, const Particles<D>& p, Real h) {
         for (const auto& x : p[ph].x) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
     if (fs::exists(f)) {
         const Dictionary d = Dictionary::fromFile(f);
-        d.checkKeys({"min", "max", "periodic"});
+        d.checkKeys({"min", "max", "periodic", "outflow"});
         const auto mn = d.get<std::vector<double>>("min"), mx = d.get<std::vector<double>>("max");
         if (int(mn.size()) != D) d.fail("min", "expected " + std::to_string(D) + " components");
         if (int(mx.size()) != D) d.fail("max", "expected " + std::to_string(D) + " components");
         for (int k = 0; k < D; ++k) {
             box.lo[k] = mn[k]; box.hi[k] = mx[k];
             if (!(mx[k] > mn[k])) d.fail("max", "must exceed min in every component");
+        }
+        for (const auto& face : d.getOrDefault<std::vector<std::string>>("outflow", {})) {
+            static const char* names[] = {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"};
+            int k = -1;
+            for (int f = 0; f < 2 * D; ++f) if (face == names[f]) k = f;
+            if (k < 0) d.fail("outflow", "unknown face '" + face + "'; valid choices are: xmin, xmax, ymin, ymax" + std::string(D == 3 ? ", zmin, zmax" : ""));
+            box.outflow[k] = true;
         }
         for (const auto& ax : d.getOrDefault<std::vector<std::string>>("periodic", {})) {
             const int k = ax == "x" ? 0 : ax == "y" ? 1 : ax == "z" ? 2 : -1;
@@ -203,6 +212,7 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
     double t = ts.value;
     long index = ts.index;
     double lostTotal = ts.lost;
+    double outflowTotal = ts.outflow;
     double dtLast = 0;
     int written = 0;
     Timers& timers = model->timers();
@@ -227,7 +237,7 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
             std::ofstream tf(tmp + "/time");
             tf << "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       dictionary;\n    object      time;\n}\n"
                << std::setprecision(17) << "value       " << t << ";\nname        \"" << name << "\";\nindex       " << index
-               << ";\ndeltaT      " << dtLast << ";\nlost        " << lostTotal << ";\n";
+               << ";\ndeltaT      " << dtLast << ";\nlost        " << lostTotal << ";\noutflow     " << outflowTotal << ";\n";
         }
         // Rename last so a crash mid-write never leaves a half time folder.
         fs::remove_all(caseDir + "/" + name);
@@ -277,6 +287,7 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
         ++index;
         t = tTarget >= 0 ? tTarget : t + dt;
         dtLast = dt;
+        outflowTotal += double(rep.outflow);
 
         if (rep.nonFinite || !rep.lost.empty()) {
             if (!rep.lost.empty()) {
@@ -292,7 +303,7 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
                         << " at (" << rep.lost.x.front().transpose() << ")); see VTK/" << caseName << "_lost_" << index << ".vtk";
                 const auto times = listTimeFolders(caseDir);
                 std::cout << "\n--> soilSPH FATAL: simulation blew up\n"
-                          << "    Time = " << tc.timeName(t) << ", step " << index << ", deltaT = " << dt << " (" << lim.limiter << ")\n"
+                          << "    Time = " << tc.timeName(t) << ", step " << index << ", deltaT = " << dt << " (" << (tc.adjustTimeStep ? lim.limiter : "fixed deltaT") << ")\n"
                           << "    Reason: " << why.str() << "\n"
                           << "    Last good time folder kept: " << (times.empty() ? "none" : times.back().second) << "\n"
                           << "    Try a smaller maxCo, a higher c0, or check walls and the domain.\n";
@@ -327,7 +338,9 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
                       << " %, estimated finish in " << fmtSeconds(frac > 0 ? wall * (1 - frac) / frac : 0.0) << std::defaultfloat
                       << std::setprecision(4) << ", max|u| = " << r[2] << " m/s, rho/rho0 in [" << std::fixed << r[0] << ", " << r[1]
                       << std::defaultfloat << "], particles lost "
-                      << lostTotal << "\n\n" << std::flush;
+                      << lostTotal;
+            if (outflowTotal > 0) std::cout << ", outflow " << outflowTotal;
+            std::cout << "\n\n" << std::flush;
             if (tc.writeControl != TimeControl::WriteControl::timeStep) nextWrite = tc.nextWriteTime(t);
         }
         if (stop) {

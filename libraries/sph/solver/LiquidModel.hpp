@@ -129,21 +129,7 @@ private:
             if (!L.x[i].allFinite() || !L.v[i].allFinite()) ++bad;
             else if (!box_.contains(L.x[i])) ++outside;
         }
-        if (bad) {
-            for (long i = 0; i < N; ++i)
-                if (!L.x[i].allFinite() || !L.v[i].allFinite()) { rep.nonFinite = true; rep.badId = L.id[i]; rep.badPosition = L.x[i]; return; }
-        }
-        if (outside) {
-            std::vector<char> drop(N, 0);
-            std::vector<std::uint32_t> lostIdx;
-            for (long i = 0; i < N; ++i)
-                if (!box_.contains(L.x[i])) { drop[i] = 1; lostIdx.push_back(std::uint32_t(i)); }
-            ParticleSet<D> lost = L;
-            lost.permute(lostIdx);
-            lost.resize(lostIdx.size());
-            rep.lost.append(lost);
-            L.erase(drop);
-        }
+        collectLeaving(L, box_, bad, outside, rep);
     }
 
     void pressures(Particles<D>& p) {

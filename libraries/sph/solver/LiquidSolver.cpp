@@ -17,6 +17,9 @@ std::unique_ptr<StepModel<D>> makeLiquidModel(const std::string& caseDir, Real d
     const Vec<D> g = readGravity<D>(Dictionary::fromFile(caseDir + "/constant/g"));
     if (!p.solid.empty())
         throw InputError("the start folder holds solid particles; liquidSph has no soil model (use soilWaterSph)", caseDir, 0);
+    if (s.pressureGradient != "default" && s.pressureGradient != "symmetric")
+        throw InputError("pressureGradient " + s.pressureGradient + " is a soilWaterSph scheme; liquidSph uses the momentum-conserving symmetric form",
+                         caseDir + "/system/sphSchemes", 0);
     const Box<D> box = readDomain<D>(caseDir, p, s.hCoeff * dp);
     std::unique_ptr<StepModel<D>> model;
     withKernel<D>(s.kernel, s.hCoeff * dp, [&](auto kernel) {

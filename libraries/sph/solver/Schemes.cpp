@@ -8,7 +8,7 @@ namespace sph {
 
 Schemes Schemes::read(const Dictionary& d, const std::vector<std::string>& kernelNames) {
     d.checkKeys({"kernel", "smoothingLength", "densityMethod", "densityDiffusion", "viscosity", "wallModel",
-                 "integrator", "timeStep", "reorderInterval"});
+                 "integrator", "timeStep", "reorderInterval", "pressureGradient"});
     Schemes s;
     s.kernel = d.getWord("kernel", kernelNames);
     s.hCoeff = d.found("smoothingLength") ? d.getInRange("smoothingLength", 0.5, 4.0) : 1.5;
@@ -31,6 +31,7 @@ Schemes Schemes::read(const Dictionary& d, const std::vector<std::string>& kerne
     } else if (d.found("viscosity")) {
         d.fail("viscosity", "expected a sub-dictionary { type laminar|artificial|laminarArtificial; alpha 0.02; }");
     }
+    s.pressureGradient = d.getWordOrDefault("pressureGradient", {"symmetric", "difference", "volume"}, "default");
     s.wallModel = d.getWordOrDefault("wallModel", {"Adami"}, "Adami");
     s.integrator = d.getWordOrDefault("integrator", {"kickDriftKick"}, "kickDriftKick");
     if (const Dictionary* td = d.subDictPtr("timeStep")) {

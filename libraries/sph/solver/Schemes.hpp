@@ -24,6 +24,7 @@ struct Schemes {
     Real delta = 0.1;                      // delta-SPH coefficient
     Viscosity viscosity = Viscosity::laminar;
     Real alpha = 0.0;                      // artificial viscosity coefficient
+    std::string pressureGradient = "default";  // symmetric | difference | volume (soilWaterSph); default: the solver's own
     std::string wallModel = "Adami";
     std::string integrator = "kickDriftKick";
     Real viscousFactor = 0.125;            // dt <= viscousFactor h^2/nu

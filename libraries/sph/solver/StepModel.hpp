@@ -21,7 +21,35 @@ struct StepReport {
     Label badId = -1;               // first offending particle
     Vec<D> badPosition = Vec<D>::Zero();
     ParticleSet<D> lost{Phase::liquid};  // particles that left the domain this step
+    std::size_t outflow = 0;             // particles removed through an outflow face
 };
+
+// Drift bookkeeping shared by the models: flags NaN (blow-up), removes
+// particles that left the domain (outflow faces: counted; elsewhere: lost).
+template <int D>
+void collectLeaving(ParticleSet<D>& L, const Box<D>& box, long bad, long outside, StepReport<D>& rep) {
+    const long N = static_cast<long>(L.size());
+    if (bad) {
+        for (long i = 0; i < N; ++i)
+            if (!L.x[i].allFinite() || !L.v[i].allFinite()) { rep.nonFinite = true; rep.badId = L.id[i]; rep.badPosition = L.x[i]; return; }
+    }
+    if (!outside) return;
+    std::vector<char> drop(N, 0);
+    std::vector<std::uint32_t> lostIdx;
+    for (long i = 0; i < N; ++i) {
+        if (box.contains(L.x[i])) continue;
+        drop[i] = 1;
+        if (box.leavesThroughOutflow(L.x[i])) ++rep.outflow;
+        else lostIdx.push_back(std::uint32_t(i));
+    }
+    if (!lostIdx.empty()) {
+        ParticleSet<D> lost = L;
+        lost.permute(lostIdx);
+        lost.resize(lostIdx.size());
+        rep.lost.append(lost);
+    }
+    L.erase(drop);
+}
 
 template <int D>
 class StepModel {
