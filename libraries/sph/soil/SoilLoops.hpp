@@ -1,0 +1,215 @@
+#pragma once
+// Pair loops of the two-phase (liquid + fixed porous solid) model, MODEL.md §4-§5.
+// Smoothing lengths are per particle (h_ij = (h_i + h_j)/2) so the liquid keeps
+// its neighbours where it is spread thin in low-porosity soil.
+//
+// Notation: rho is the liquid's bulk density (mass per mixture volume), nEff the
+// porosity seen by modification 1 (the porosity field, or 1 for "previous"),
+// rho/nEff the intrinsic density that enters the EOS.
+#include "sph/liquid/TaitEOS.hpp"
+#include "sph/neighbours/CellList.hpp"
+#include "sph/particles/ParticleSet.hpp"
+#include "sph/solver/Schemes.hpp"
+
+#include <cmath>
+#include <vector>
+
+namespace sph::soil {
+
+// symmetric: -sum m_j (p_i/rho_i^2 + p_j/rho_j^2) grad W (standard SPH).
+// difference: -(1/rho_i) sum V_j (p_j - p_i) grad W (Bui & Nguyen 2017); unstable at a free surface.
+// volume: -(1/rho_i) sum V_j (p_i + p_j) grad W. Its error term p_i sum V_j grad W
+// vanishes wherever the liquid's volumes tile space, also across the jump of
+// the bulk density at the soil surface (where the symmetric form's weights
+// rho_j/rho_i push liquid into the soil), and it keeps the symmetric form's
+// outward push on a compressed free surface.
+enum class PressureForm { symmetric, difference, volume };
+
+// Fields of the liquid that the pair loops share (work arrays, per step).
+template <int D>
+struct LiquidWork {
+    std::vector<Real> h;        // smoothing length
+    std::vector<Real> nEff;     // porosity used by modification 1 (1: previous model)
+    std::vector<Real> porosity; // porosity field n = 1 - sum_S V_s W
+};
+
+// Fixed-solid data computed once: true and bulk volumes and g/K per particle.
+struct SolidConstants {
+    std::vector<Real> trueVolume;  // m / rho_s
+    std::vector<Real> bulkVolume;  // m / rho_d = trueVolume / (1 - n): eq. 8's compensation
+    std::vector<Real> gOverK;      // |g| / K  [1/s per unit porosity]
+};
+
+// Porosity field and drag rate at the liquid particles.
+// n_i = 1 - sum_S V_s,j W_ij (§4); drag per unit liquid mass = n_i (g/K)_i (v_L - v_S)
+// with (g/K)_i = sum_S V_b,j (g/K)_j W_ij (§5, Bui & Nguyen 2017). The bulk
+// volume V_b = V_s/(1-n) is eq. 8: the same drag whether or not eq. 6 is on.
+// Both sums are divided by max(1 - sum_W V_w W, sum_S V_b W): next to a wall the
+// support is partly wall, which holds no soil, so soil packed against a wall
+// keeps its own n instead of a value rising towards 1; inside the soil the
+// lattice sum of V_b W (1.005 at h = 1.5 dp) would otherwise bias n by
+// 0.5 % (1 - n), which is 2 % of n at n = 0.2 and shows in the pore pressure.
+template <int D, class K>
+void porosityAndDrag(const ParticleSet<D>& liq, LiquidWork<D>& w, const ParticleSet<D>& solid,
+                     const CellList<D>& solidCells, const SolidConstants& sc, const ParticleSet<D>& wall,
+                     const std::vector<Real>& wallVolume, const CellList<D>& wallCells, Real hSolid,
+                     Real minPorosity, bool correction, std::vector<Real>& dragRate) {
+    const long N = static_cast<long>(liq.size());
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < N; ++i) {
+        const Real hi = w.h[i];
+        const Real hij = Real(0.5) * (hi + hSolid);
+        Real phi = 0, gk = 0, bulk = 0;
+        solidCells.forNeighbours(liq.x[i], solid.x, K::supportFactor * hij, [&](std::uint32_t j, const Vec<D>&, Real r2) {
+            const Real W = K::W(std::sqrt(r2), hij);
+            phi += sc.trueVolume[j] * W;
+            bulk += sc.bulkVolume[j] * W;
+            gk += sc.bulkVolume[j] * sc.gOverK[j] * W;
+        });
+        Real cover = 0;
+        wallCells.forNeighbours(liq.x[i], wall.x, K::supportFactor * hij, [&](std::uint32_t j, const Vec<D>&, Real r2) {
+            cover += wallVolume[j] * K::W(std::sqrt(r2), hij);
+        });
+        const Real open = std::max({Real(0.25), 1 - cover, bulk});
+        phi /= open;
+        gk /= open;
+        const Real n = std::clamp(1 - phi, minPorosity, Real(1));
+        w.porosity[i] = n;
+        w.nEff[i] = correction ? n : Real(1);
+        dragRate[i] = n * gk;
+    }
+}
+
+template <int D>
+struct SoilDensityParams {
+    Real delta = 0.1;
+    Real c0 = 0;
+    Real rho0 = 0;
+    Vec<D> g = Vec<D>::Zero();
+};
+
+// Continuity equation for the bulk density with delta-SPH diffusion of the
+// intrinsic density rho/nEff (diffusing the bulk density would smear the jump
+// of n at the soil surface). Fourtakas hydrostatic correction when Diff says so.
+template <int D, class K, DensityDiffusion Diff>
+void soilContinuity(ParticleSet<D>& liq, const LiquidWork<D>& w, const CellList<D>& liqCells, Real hMax,
+                    const ParticleSet<D>& wall, const std::vector<Real>& wallVolume, const CellList<D>& wallCells,
+                    Real hWall, const SoilDensityParams<D>& prm) {
+    const Real hydro = prm.rho0 / (prm.c0 * prm.c0);
+    const long N = static_cast<long>(liq.size());
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < N; ++i) {
+        const Vec<D> xi = liq.x[i], vi = liq.v[i];
+        const Real hi = w.h[i], rhoi = liq.rho[i], ri = rhoi / w.nEff[i];
+        Real div = 0, diff = 0;
+        liqCells.forNeighbours(xi, liq.x, K::supportFactor * Real(0.5) * (hi + hMax), [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
+            if (j == std::uint32_t(i)) return;
+            const Real hij = Real(0.5) * (hi + w.h[j]);
+            if (r2 >= K::supportFactor * K::supportFactor * hij * hij) return;
+            const Real F = K::F(std::sqrt(r2), hij);
+            const Real Vj = liq.m[j] / liq.rho[j];
+            div += Vj * (vi - liq.v[j]).dot(xij) * F;
+            if constexpr (Diff != DensityDiffusion::none) {
+                Real d = liq.rho[j] / w.nEff[j] - ri;
+                if constexpr (Diff == DensityDiffusion::Fourtakas) d += hydro * prm.g.dot(xij);
+                diff -= 2 * d * F * Vj * hij;
+            }
+        });
+        const Real hiw = Real(0.5) * (hi + hWall);
+        wallCells.forNeighbours(xi, wall.x, K::supportFactor * hiw, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
+            const Real F = K::F(std::sqrt(r2), hiw);
+            div += wallVolume[j] * (vi - wall.v[j]).dot(xij) * F;
+        });
+        liq.drho[i] = rhoi * div + w.nEff[i] * prm.delta * prm.c0 * diff;
+    }
+}
+
+// Adami walls seen by the two-phase liquid: extrapolated from the intrinsic
+// density and pressure; a wall particle's bulk density is nWall times its
+// intrinsic one, so that it stands in for liquid in the pores next to it.
+template <int D, class K>
+void soilWallState(ParticleSet<D>& wall, const std::vector<Real>& wallNEff, const ParticleSet<D>& liq,
+                   const LiquidWork<D>& w, const CellList<D>& liqCells, Real hMax, Real hWall, const TaitEOS& eos,
+                   const Vec<D>& g) {
+    const long N = static_cast<long>(wall.size());
+#pragma omp parallel for schedule(static)
+    for (long k = 0; k < N; ++k) {
+        Real sumW = 0, sumP = 0;
+        Vec<D> sumRhoR = Vec<D>::Zero(), sumV = Vec<D>::Zero();
+        liqCells.forNeighbours(wall.x[k], liq.x, K::supportFactor * Real(0.5) * (hWall + hMax), [&](std::uint32_t f, const Vec<D>& xwf, Real r2) {
+            const Real h = Real(0.5) * (hWall + w.h[f]);
+            if (r2 >= K::supportFactor * K::supportFactor * h * h) return;
+            const Real W = K::W(std::sqrt(r2), h);
+            sumW += W;
+            sumP += liq.p[f] * W;
+            sumRhoR += (liq.rho[f] / w.nEff[f] * W) * xwf;
+            sumV += W * liq.v[f];
+        });
+        if (sumW > 0) {
+            wall.p[k] = (sumP + (g - wall.a[k]).dot(sumRhoR)) / sumW;
+            wall.rho[k] = wallNEff[k] * eos.density(wall.p[k]);
+            wall.vb[k] = 2 * wall.v[k] - sumV / sumW;
+        } else {
+            wall.p[k] = 0;
+            wall.rho[k] = wallNEff[k] * eos.rho0;
+            wall.vb[k] = wall.v[k];
+        }
+    }
+}
+
+template <int D>
+struct SoilMomentumParams {
+    Real mu = 1e-3;
+    Real alpha = 0;
+    Real c0 = 0;
+    Vec<D> g = Vec<D>::Zero();
+};
+
+// Non-drag acceleration of the liquid: nEff_i times the SPH pressure term over
+// bulk densities (mixture theory: -(1/rho0) grad p per unit liquid mass, §4),
+// Morris viscosity, optional Monaghan viscosity, gravity. The drag is applied
+// exactly by the integrator.
+template <int D, class K, PressureForm Form, Viscosity Visc>
+void soilAcceleration(ParticleSet<D>& liq, const LiquidWork<D>& w, const CellList<D>& liqCells, Real hMax,
+                      const ParticleSet<D>& wall, const std::vector<Real>& wallVolume, const CellList<D>& wallCells,
+                      Real hWall, const SoilMomentumParams<D>& prm) {
+    constexpr bool laminar = Visc != Viscosity::artificial;
+    constexpr bool artificial = Visc != Viscosity::laminar;
+    const Real twoMu = 2 * prm.mu;
+    const long N = static_cast<long>(liq.size());
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < N; ++i) {
+        const Vec<D> xi = liq.x[i], vi = liq.v[i];
+        const Real hi = w.h[i], rhoi = liq.rho[i], pi = liq.p[i];
+        Vec<D> pres = Vec<D>::Zero(), visc = Vec<D>::Zero();
+        auto pair = [&](Real mj, Real pj, Real rhoj, const Vec<D>& vj, const Vec<D>& xij, Real r2, Real hij) {
+            const Real F = K::F(std::sqrt(r2), hij);
+            if constexpr (Form == PressureForm::symmetric)
+                pres -= (mj * (pi / (rhoi * rhoi) + pj / (rhoj * rhoj)) * F) * xij;
+            else if constexpr (Form == PressureForm::difference)
+                pres -= (mj * (pj - pi) / (rhoi * rhoj) * F) * xij;
+            else
+                pres -= (mj * (pi + pj) / (rhoi * rhoj) * F) * xij;
+            const Real eta2 = Real(0.01) * hij * hij;
+            const Vec<D> vij = vi - vj;
+            if constexpr (laminar) visc += (mj * twoMu / (rhoi * rhoj) * r2 * F / (r2 + eta2)) * vij;
+            if constexpr (artificial) {
+                const Real vx = vij.dot(xij);
+                if (vx < 0) visc += (mj * prm.alpha * hij * prm.c0 * vx / (r2 + eta2) / (Real(0.5) * (rhoi + rhoj)) * F) * xij;
+            }
+        };
+        liqCells.forNeighbours(xi, liq.x, K::supportFactor * Real(0.5) * (hi + hMax), [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
+            if (j == std::uint32_t(i)) return;
+            const Real hij = Real(0.5) * (hi + w.h[j]);
+            if (r2 >= K::supportFactor * K::supportFactor * hij * hij) return;
+            pair(liq.m[j], liq.p[j], liq.rho[j], liq.v[j], xij, r2, hij);
+        });
+        const Real hiw = Real(0.5) * (hi + hWall);
+        wallCells.forNeighbours(xi, wall.x, K::supportFactor * hiw, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
+            pair(wall.rho[j] * wallVolume[j], wall.p[j], wall.rho[j], wall.vb[j], xij, r2, hiw);
+        });
+        liq.a[i] = w.nEff[i] * pres + visc + prm.g;
+    }
+}
+
+}  // namespace sph::soil

@@ -1,0 +1,278 @@
+#pragma once
+// Liquid + fixed porous soil skeleton (MODEL.md §4, §5, §8). The soil is data:
+// its cells, volumes and g/K are computed once and never integrated or sorted.
+// The seepage drag is stiff (rate n g/K ~ 1e5 1/s for fine sand), so each
+// half kick solves dv/dt = a - beta v exactly: the step stays the CFL step.
+#include "sph/liquid/LiquidProperties.hpp"
+#include "sph/soil/SoilLoops.hpp"
+#include "sph/soil/SoilProperties.hpp"
+#include "sph/solver/StepModel.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace sph {
+
+template <int D, class K>
+class SoilWaterModel : public StepModel<D> {
+public:
+    SoilWaterModel(const Schemes& s, const LiquidProperties& lp, const SoilProperties& sp, const Vec<D>& g,
+                   const Box<D>& box, Real dp, soil::PressureForm form)
+        : s_(s), lp_(lp), sp_(sp), g_(g), box_(box), dp_(dp), h0_(s.hCoeff * dp), form_(form) {
+        // Grid for the base smoothing length; larger h reach further cells.
+        liqCells_.setGrid(box_, K::supportFactor * h0_);
+        wallCells_.setGrid(box_, K::supportFactor * h0_);
+        solidCells_.setGrid(box_, K::supportFactor * h0_);
+        dens_ = {s.delta, lp.eos.c0, lp.eos.rho0, g};
+        mom_ = {lp.mu, s.alpha, lp.eos.c0, g};
+    }
+
+    std::string describe() const override {
+        std::ostringstream o;
+        o << s_.summary() << ", pressure gradient " << (form_ == soil::PressureForm::symmetric ? "symmetric" : form_ == soil::PressureForm::difference ? "difference" : "volume")
+          << "\n         " << sp_.summary();
+        return o.str();
+    }
+    Real h() const override { return h0_; }
+    Real kernelRadius() const override { return K::supportFactor * h0_; }
+    std::function<Real(Real)> kernelValue() const override { const Real h = h0_; return [h](Real r) { return K::W(r, h); }; }
+    Real rho0() const override { return lp_.eos.rho0; }
+    Vec<D> gravity() const override { return g_; }
+    const Box<D>& domain() const override { return box_; }
+
+    void initialise(Particles<D>& p, bool freshStart) override {
+        setupSolid(p);
+        setupWalls(p);
+        auto& L = p.liquid;
+        if (!L.hasField("dragRate")) L.addField("dragRate");
+        if (!L.hasField("porosity")) L.addField("porosity", 1);
+        resizeWork(L.size());
+        neighbourhood(p, 0, false);
+        if (freshStart) {
+            // The pre-processor's lattice porosity is sharp, the SPH field is
+            // smooth over h: start the liquid at the bulk density that the field
+            // gives for its (hydrostatic) pressure, so the start is at rest.
+            // (Rescaling the masses to the field as well made the start unstable.)
+            for (std::size_t i = 0; i < L.size(); ++i) L.rho[i] = w_.nEff[i] * lp_.eos.density(L.p[i]);
+            pressures(p);
+            wallState(p);
+            forces(p);
+        } else {
+            wallState(p);
+        }
+    }
+
+    StepLimit stableStep(const Particles<D>& p) const override {
+        Real v2 = 0, a2 = 0;
+        const auto& L = p.liquid;
+        const long N = static_cast<long>(L.size());
+#pragma omp parallel for reduction(max : v2, a2)
+        for (long i = 0; i < N; ++i) {
+            v2 = std::max(v2, L.v[i].squaredNorm());
+            a2 = std::max(a2, L.a[i].squaredNorm());
+        }
+        // The drag is integrated exactly: it sets no limit (issue 3).
+        StepLimit lim{maxCo_ * h0_ / (lp_.eos.c0 + std::sqrt(v2)), "acoustic"};
+        if (lp_.mu > 0) {
+            const Real dv = s_.viscousFactor * h0_ * h0_ / lp_.nu();
+            if (dv < lim.dt) lim = {dv, "viscous"};
+        }
+        if (a2 > 0) {
+            const Real da = s_.forceFactor * std::sqrt(h0_ / std::sqrt(a2));
+            if (da < lim.dt) lim = {da, "force"};
+        }
+        return lim;
+    }
+    void setMaxCo(Real c) { maxCo_ = c; }
+
+    void step(Particles<D>& p, Real dt, long index, StepReport<D>& rep) override {
+        auto& L = p.liquid;
+        {
+            typename Timers::Scope t(this->timers_, "integration");
+            kick(L, Real(0.5) * dt);
+            long outside = 0, bad = 0;
+            const long N = static_cast<long>(L.size());
+#pragma omp parallel for schedule(static) reduction(+ : outside, bad)
+            for (long i = 0; i < N; ++i) {
+                L.x[i] += dt * L.v[i];
+                box_.wrap(L.x[i]);
+                if (!L.x[i].allFinite() || !L.v[i].allFinite()) ++bad;
+                else if (!box_.contains(L.x[i])) ++outside;
+            }
+            collectLeaving(L, box_, bad, outside, rep);
+            if (rep.nonFinite) return;
+            resizeWork(L.size());
+        }
+        neighbourhood(p, index, true);
+        {
+            typename Timers::Scope t(this->timers_, "density");
+            continuity(p);
+            const long N = static_cast<long>(L.size());
+#pragma omp parallel for schedule(static)
+            for (long i = 0; i < N; ++i) L.rho[i] += dt * L.drho[i];
+            pressures(p);
+        }
+        {
+            typename Timers::Scope t(this->timers_, "walls");
+            wallState(p);
+        }
+        {
+            typename Timers::Scope t(this->timers_, "forces");
+            forces(p);
+        }
+        {
+            typename Timers::Scope t(this->timers_, "integration");
+            kick(L, Real(0.5) * dt);
+        }
+    }
+
+private:
+    // v <- v e^{-beta tau} + a (1 - e^{-beta tau})/beta: exact for the linear drag
+    // towards the (fixed) solid's velocity, and v + a tau where there is no soil.
+    void kick(ParticleSet<D>& L, Real tau) {
+        auto& beta = L.field("dragRate");
+        const long N = static_cast<long>(L.size());
+#pragma omp parallel for schedule(static)
+        for (long i = 0; i < N; ++i) {
+            const Real bt = beta[i] * tau;
+            if (bt < Real(1e-12)) { L.v[i] += tau * L.a[i]; continue; }
+            const Real e = std::exp(-bt);
+            L.v[i] = e * L.v[i] + (-std::expm1(-bt) / beta[i]) * L.a[i];
+        }
+    }
+
+    void setupSolid(const Particles<D>& p) {
+        const auto& S = p.solid;
+        sc_.trueVolume.resize(S.size());
+        sc_.bulkVolume.resize(S.size());
+        sc_.gOverK.resize(S.size());
+        for (const char* f : {"porosity", "soilDensity", "conductivity"})
+            if (!S.extra.count(f))
+                throw std::runtime_error(std::string("solid particles lack the field '") + f + "' (fill the soil with sphFill: porosity, soilDensity, hydraulicConductivity)");
+        const auto& n = S.extra.at("porosity");
+        const auto& rs = S.extra.at("soilDensity");
+        const auto& Kc = S.extra.at("conductivity");
+        for (std::size_t j = 0; j < S.size(); ++j) {
+            sc_.trueVolume[j] = S.m[j] / rs[j];
+            sc_.bulkVolume[j] = sc_.trueVolume[j] / (1 - n[j]);
+            sc_.gOverK[j] = g_.norm() / Kc[j];
+        }
+        solidCells_.build(S.x);
+    }
+
+    // Fixed walls in fixed soil: their porosity is computed once.
+    void setupWalls(Particles<D>& p) {
+        const auto& W = p.wall;
+        wallCells_.build(W.x);
+        wallVolume_.resize(W.size());
+        wallNEff_.assign(W.size(), 1);
+        for (std::size_t k = 0; k < W.size(); ++k) {
+            wallVolume_[k] = W.m[k] / lp_.eos.rho0;
+            if (!sp_.porosityCorrection) continue;
+            Real phi = 0, cover = 0, bulk = 0;
+            solidCells_.forNeighbours(W.x[k], p.solid.x, K::supportFactor * h0_, [&](std::uint32_t j, const Vec<D>&, Real r2) {
+                const Real Wk = K::W(std::sqrt(r2), h0_);
+                phi += sc_.trueVolume[j] * Wk;
+                bulk += sc_.bulkVolume[j] * Wk;
+            });
+            wallCells_.forNeighbours(W.x[k], W.x, K::supportFactor * h0_, [&](std::uint32_t j, const Vec<D>&, Real r2) {
+                cover += W.m[j] / lp_.eos.rho0 * K::W(std::sqrt(r2), h0_);
+            });
+            wallNEff_[k] = std::clamp(1 - phi / std::max({Real(0.25), 1 - cover, bulk}), sp_.minPorosity, Real(1));
+        }
+    }
+
+    void resizeWork(std::size_t n) {
+        w_.h.resize(n);
+        w_.nEff.resize(n);
+        w_.porosity.resize(n);
+    }
+
+    // Smoothing lengths, cells, porosity and drag rate at the current positions.
+    void neighbourhood(Particles<D>& p, long index, bool reorder) {
+        typename Timers::Scope t(this->timers_, "neighbour search");
+        auto& L = p.liquid;
+        const long N = static_cast<long>(L.size());
+        Real hMax = h0_;
+        const Real hCap = sp_.maxSmoothingRatio * h0_;
+#pragma omp parallel for schedule(static) reduction(max : hMax)
+        for (long i = 0; i < N; ++i) {
+            Real h = h0_;
+            if (sp_.adaptiveSmoothing) {
+                const Real vol = L.m[i] / L.rho[i];
+                h = std::clamp(s_.hCoeff * std::pow(vol, Real(1) / D), h0_, hCap);
+            }
+            w_.h[i] = h;
+            hMax = std::max(hMax, h);
+        }
+        hMax_ = hMax;
+        liqCells_.build(L.x);
+        if (reorder && s_.reorderInterval > 0 && index % s_.reorderInterval == 0) {
+            const auto order = liqCells_.order();
+            L.permute(order);
+            auto g = w_.h;
+            for (std::size_t k = 0; k < order.size(); ++k) g[k] = w_.h[order[k]];
+            w_.h.swap(g);
+            liqCells_.build(L.x);
+        }
+        typename Timers::Scope ts(this->timers_, "porosity and drag");
+        soil::porosityAndDrag<D, K>(L, w_, p.solid, solidCells_, sc_, p.wall, wallVolume_, wallCells_, h0_,
+                                    sp_.minPorosity, sp_.porosityCorrection, L.field("dragRate"));
+        L.field("porosity") = w_.porosity;
+    }
+
+    void pressures(Particles<D>& p) {
+        auto& L = p.liquid;
+        const long N = static_cast<long>(L.size());
+#pragma omp parallel for schedule(static)
+        for (long i = 0; i < N; ++i) L.p[i] = lp_.eos.pressure(L.rho[i] / w_.nEff[i]);
+    }
+
+    void wallState(Particles<D>& p) {
+        soil::soilWallState<D, K>(p.wall, wallNEff_, p.liquid, w_, liqCells_, hMax_, h0_, lp_.eos, g_);
+    }
+
+    void continuity(Particles<D>& p) {
+        auto& L = p.liquid;
+        switch (s_.diffusion) {
+            case DensityDiffusion::none: soil::soilContinuity<D, K, DensityDiffusion::none>(L, w_, liqCells_, hMax_, p.wall, wallVolume_, wallCells_, h0_, dens_); break;
+            case DensityDiffusion::Molteni: soil::soilContinuity<D, K, DensityDiffusion::Molteni>(L, w_, liqCells_, hMax_, p.wall, wallVolume_, wallCells_, h0_, dens_); break;
+            case DensityDiffusion::Fourtakas: soil::soilContinuity<D, K, DensityDiffusion::Fourtakas>(L, w_, liqCells_, hMax_, p.wall, wallVolume_, wallCells_, h0_, dens_); break;
+        }
+    }
+
+    template <soil::PressureForm F>
+    void forcesWith(Particles<D>& p) {
+        auto& L = p.liquid;
+        switch (s_.viscosity) {
+            case Viscosity::laminar: soil::soilAcceleration<D, K, F, Viscosity::laminar>(L, w_, liqCells_, hMax_, p.wall, wallVolume_, wallCells_, h0_, mom_); break;
+            case Viscosity::artificial: soil::soilAcceleration<D, K, F, Viscosity::artificial>(L, w_, liqCells_, hMax_, p.wall, wallVolume_, wallCells_, h0_, mom_); break;
+            case Viscosity::laminarArtificial: soil::soilAcceleration<D, K, F, Viscosity::laminarArtificial>(L, w_, liqCells_, hMax_, p.wall, wallVolume_, wallCells_, h0_, mom_); break;
+        }
+    }
+    void forces(Particles<D>& p) {
+        switch (form_) {
+            case soil::PressureForm::symmetric: forcesWith<soil::PressureForm::symmetric>(p); break;
+            case soil::PressureForm::difference: forcesWith<soil::PressureForm::difference>(p); break;
+            case soil::PressureForm::volume: forcesWith<soil::PressureForm::volume>(p); break;
+        }
+    }
+
+    Schemes s_;
+    LiquidProperties lp_;
+    SoilProperties sp_;
+    Vec<D> g_;
+    Box<D> box_;
+    Real dp_, h0_;
+    soil::PressureForm form_;
+    Real maxCo_ = 0.25;
+    Real hMax_ = 0;
+    CellList<D> liqCells_, wallCells_, solidCells_;
+    soil::SolidConstants sc_;
+    soil::LiquidWork<D> w_;
+    std::vector<Real> wallVolume_, wallNEff_;
+    soil::SoilDensityParams<D> dens_;
+    soil::SoilMomentumParams<D> mom_;
+};
+
+}  // namespace sph

@@ -1,0 +1,73 @@
+#include "sph/soil/SoilWaterSolver.hpp"
+
+#include "sph/dictionary/Dictionary.hpp"
+#include "sph/dictionary/InputError.hpp"
+#include "sph/kernels/KernelList.hpp"
+#include "sph/solver/CaseRunner.hpp"
+#include "sph/solver/LiquidModel.hpp"
+#include "sph/soil/SoilWaterModel.hpp"
+
+#include <filesystem>
+#include <iostream>
+
+namespace sph {
+
+namespace {
+
+template <int D>
+std::unique_ptr<StepModel<D>> makeSoilWaterModel(const std::string& caseDir, Real dp, const Particles<D>& p,
+                                                 const TimeControl& tc) {
+    const Schemes s = Schemes::read(Dictionary::fromFile(caseDir + "/system/sphSchemes"), Kernels::names());
+    const LiquidProperties lp = LiquidProperties::read(Dictionary::fromFile(caseDir + "/constant/liquidProperties"));
+    const Vec<D> g = readGravity<D>(Dictionary::fromFile(caseDir + "/constant/g"));
+    const Box<D> box = readDomain<D>(caseDir, p, s.hCoeff * dp);
+    const std::string spFile = caseDir + "/constant/soilProperties";
+    std::unique_ptr<StepModel<D>> model;
+
+    // A scene without soil pays nothing for it: the liquid model runs as is.
+    const bool liquidForm = s.pressureGradient == "default" || s.pressureGradient == "symmetric";
+    if (p.solid.empty() && liquidForm) {
+        std::cout << "No solid particles: running the liquid model (no soil terms)\n";
+        withKernel<D>(s.kernel, s.hCoeff * dp, [&](auto kernel) {
+            auto m = std::make_unique<LiquidModel<D, decltype(kernel)>>(s, lp, g, box, dp);
+            m->setMaxCo(tc.maxCo);
+            model = std::move(m);
+        });
+        return model;
+    }
+    if (s.density != DensityMethod::continuity)
+        throw InputError("densityMethod summation is not available with soil: the liquid's bulk density inside the soil "
+                         "comes from the continuity equation; use densityMethod continuity", caseDir + "/system/sphSchemes", 0);
+    const SoilProperties sp = std::filesystem::exists(spFile) ? SoilProperties::read(Dictionary::fromFile(spFile)) : SoilProperties{};
+    if (!g.norm()) throw InputError("the seepage drag n g/K needs gravity: constant/g is zero", caseDir + "/constant/g", 0);
+    // Default with soil: the volume form (see SoilLoops.hpp).
+    const auto form = s.pressureGradient == "symmetric" ? soil::PressureForm::symmetric
+                      : s.pressureGradient == "difference" ? soil::PressureForm::difference : soil::PressureForm::volume;
+    withKernel<D>(s.kernel, s.hCoeff * dp, [&](auto kernel) {
+        auto m = std::make_unique<SoilWaterModel<D, decltype(kernel)>>(s, lp, sp, g, box, dp, form);
+        m->setMaxCo(tc.maxCo);
+        model = std::move(m);
+    });
+    // Log the permeability in both units (MODEL.md §5).
+    if (!p.solid.empty() && p.solid.extra.count("conductivity")) {
+        const auto& K = p.solid.extra.at("conductivity");
+        const auto [lo, hi] = std::minmax_element(K.begin(), K.end());
+        std::cout << "Soil: hydraulic conductivity K in [" << *lo << ", " << *hi << "] m/s = intrinsic permeability kappa = K mu/(rho0 g) in ["
+                  << *lo * lp.mu / (lp.eos.rho0 * g.norm()) << ", " << *hi * lp.mu / (lp.eos.rho0 * g.norm()) << "] m^2\n";
+    }
+    return model;
+}
+
+}  // namespace
+
+int runSoilWaterSolver(const std::string& application, const AppArguments& args) {
+    const Dictionary controlDict = Dictionary::fromFile(args.caseDir + "/system/controlDict");
+    const TimeControl tc = TimeControl::read(controlDict);
+    std::string start;
+    const int dim = caseDimension(args.caseDir, tc, start);
+    RunOptions opt{application, args.caseDir, args.commandLine};
+    if (dim == 2) return runCase<2>(opt, ModelFactory<2>(makeSoilWaterModel<2>));
+    return runCase<3>(opt, ModelFactory<3>(makeSoilWaterModel<3>));
+}
+
+}  // namespace sph

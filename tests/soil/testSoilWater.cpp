@@ -1,0 +1,190 @@
+// Two-phase model (MODEL.md §4-§5): porosity field, seepage drag, and a
+// saturated soil layer under still water (check C2), "improved" vs "previous".
+#include "../solver/CaseFixture.hpp"
+
+#include "sph/kernels/WendlandC2.hpp"
+#include "sph/soil/SoilLoops.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <map>
+
+using namespace sph;
+using namespace sph::test;
+
+namespace {
+
+constexpr Real rhoS = 2560, rho0 = 1000, g = 9.81;
+
+void addSoilBlock(ParticleSet<2>& s, Label& id, int nx, int ny, Real dp, Real n, Real K) {
+    for (const char* f : {"porosity", "soilDensity", "conductivity"}) s.addField(f);
+    for (int i = 0; i < nx; ++i)
+        for (int j = 0; j < ny; ++j) {
+            const Real rd = rhoS * (1 - n);
+            addParticle(s, id++, Vec<2>((i + 0.5) * dp, (j + 0.5) * dp), rd, rd * dp * dp, 0);
+            s.field("porosity").back() = n;
+            s.field("soilDensity").back() = rhoS;
+            s.field("conductivity").back() = K;
+        }
+}
+
+struct SoilFieldAt {
+    Real porosity, dragRate;
+};
+
+// Porosity and drag rate at one probe liquid particle in a soil block.
+SoilFieldAt probe(const Vec<2>& x, Real n, Real K, bool correction, bool withFloorWall) {
+    const Real dp = 0.01, h = 1.5 * dp;
+    ParticleSet<2> solid(Phase::solid), liq(Phase::liquid), wall(Phase::wall);
+    Label id = 0;
+    addSoilBlock(solid, id, 30, 30, dp, n, K);
+    if (withFloorWall)
+        for (int i = 0; i < 30; ++i)
+            for (int j = -4; j < 0; ++j) addParticle(wall, id++, Vec<2>((i + 0.5) * dp, (j + 0.5) * dp), rho0, rho0 * dp * dp, 0);
+    addParticle(liq, id++, x, n * rho0, n * rho0 * dp * dp, 0);
+    Box<2> box;
+    box.lo = Vec<2>(-0.1, -0.1);
+    box.hi = Vec<2>(0.4, 0.4);
+    CellList<2> sc, wc;
+    sc.setGrid(box, 2 * h);
+    wc.setGrid(box, 2 * h);
+    sc.build(solid.x);
+    wc.build(wall.x);
+    soil::SolidConstants c;
+    for (std::size_t j = 0; j < solid.size(); ++j) {
+        c.trueVolume.push_back(solid.m[j] / rhoS);
+        c.bulkVolume.push_back(c.trueVolume.back() / (1 - n));
+        c.gOverK.push_back(g / K);
+    }
+    std::vector<Real> wallVolume(wall.size(), dp * dp);
+    soil::LiquidWork<2> w;
+    w.h = {h};
+    w.nEff = {0};
+    w.porosity = {0};
+    std::vector<Real> drag(1);
+    soil::porosityAndDrag<2, WendlandC2<2>>(liq, w, solid, sc, c, wall, wallVolume, wc, h, 0.02, correction, drag);
+    return {w.porosity[0], drag[0]};
+}
+
+}  // namespace
+
+TEST_CASE("porosity field inside a uniform soil block equals the input porosity", "[soil]") {
+    for (Real n : {0.1, 0.3, 0.5, 0.7, 0.9}) {
+        const auto f = probe(Vec<2>(0.153, 0.147), n, 1e-3, true, false);
+        // The lattice sum of V W at h = 1.5 dp is exact to 0.5 %, on (1 - n).
+        CHECK(f.porosity == Approx(n).margin(0.005 * (1 - n) + 1e-9));
+    }
+}
+
+TEST_CASE("porosity of soil packed against a wall is its own n, not rising towards 1", "[soil]") {
+    const Real n = 0.4;
+    const auto f = probe(Vec<2>(0.15, 0.005), n, 1e-3, true, true);
+    CHECK(f.porosity == Approx(n).margin(0.02));
+    // Without the wall the same point sits at the block's edge: the field is smeared there.
+    const auto open = probe(Vec<2>(0.15, 0.005), n, 1e-3, true, false);
+    CHECK(open.porosity > n + 0.1);
+}
+
+TEST_CASE("seepage drag rate is n g/K (Darcy) and does not change with modification 1", "[soil]") {
+    for (Real n : {0.2, 0.5, 0.8}) {
+        const Real K = 2e-3;
+        const auto on = probe(Vec<2>(0.15, 0.15), n, K, true, false);
+        const auto off = probe(Vec<2>(0.15, 0.15), n, K, false, false);
+        CHECK(on.dragRate == Approx(n * g / K).epsilon(0.01));
+        CHECK(on.dragRate == Approx(off.dragRate).epsilon(1e-12));  // eq. 8 compensation
+    }
+}
+
+namespace {
+
+struct SaturatedResult {
+    Real theta;            // liquid volume fraction in the soil box
+    Real worstPressure;    // max |<p>/(rho0 g z) - 1| over 2-dp layers inside the soil (a piezometer reading)
+    Real vmax;
+    int exitCode;
+};
+
+// A soil layer (n, 0.08 m) saturated under 0.08 m of still water, periodic in x.
+SaturatedResult saturatedSoil(Real n, const std::string& model, Real endTime) {
+    TempDir c("saturatedSoil");
+    const Real dp = 0.005, c0 = 20, Hs = 0.08, Hw = 0.16, W = 0.04;
+    const int nx = int(W / dp + 0.5), ns = int(Hs / dp + 0.5), nw = int(Hw / dp + 0.5);
+    ParticleSet<2> liq(Phase::liquid), solid(Phase::solid), wall(Phase::wall);
+    Label id = 0;
+    for (int i = 0; i < nx; ++i)
+        for (int j = 0; j < nw; ++j) {
+            const Real y = (j + 0.5) * dp, p = rho0 * g * (Hw - y), rho = hydrostaticDensity(rho0, c0, p);
+            const Real f = y < Hs ? n : 1;
+            addParticle(liq, id++, Vec<2>((i + 0.5) * dp, y), f * rho, f * rho * dp * dp, p);
+        }
+    addSoilBlock(solid, id, nx, ns, dp, n, 1e-2);
+    for (int i = 0; i < nx; ++i)
+        for (int j = -4; j < 0; ++j) addParticle(wall, id++, Vec<2>((i + 0.5) * dp, (j + 0.5) * dp), rho0, rho0 * dp * dp, 0);
+    fs::create_directories(c / "0");
+    writeParticleFile<2>((c / "0/liquid").string(), liq, dp, false);
+    writeParticleFile<2>((c / "0/solid").string(), solid, dp, false);
+    writeParticleFile<2>((c / "0/wall").string(), wall, dp, false);
+    ControlDict cd;
+    cd.endTime = endTime;
+    cd.writeInterval = endTime;
+    std::string text = cd.text();
+    text.replace(text.find("liquidSph"), 9, "soilWaterSph");
+    c.write("system/controlDict", text);
+    c.write("system/sphSchemes", header("sphSchemes") + "kernel WendlandC2;\ndensityDiffusion { type Fourtakas; delta 0.1; }\n"
+                                 "viscosity { type laminarArtificial; alpha 0.02; }\n");
+    c.write("constant/liquidProperties", liquidProperties(rho0, 1e-3, c0));
+    c.write("constant/g", gravity(0, -g));
+    c.write("constant/soilProperties", header("soilProperties") + "model " + model + ";\n");
+    std::ostringstream dom;
+    dom << "min (0 " << -5 * dp << ");\nmax (" << W << " 0.3);\nperiodic (x);\n";
+    c.write("constant/domain", dom.str());
+    const std::string cmd = "env " + defaultThreads() + " '" SPH_BIN_DIR "/soilWaterSph' -case '" + c.str() + "' > '" +
+                            (c / "log").string() + "' 2>&1";
+    const int status = std::system(cmd.c_str());
+    SaturatedResult r{};
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    if (r.exitCode != 0) { UNSCOPED_INFO(c.read("log")); return r; }
+    Particles<2> p;
+    std::ostringstream t;
+    t << endTime;
+    readTimeFolder<2>((c / t.str()).string(), p);
+    Real vol = 0;
+    std::map<int, std::array<Real, 3>> layers;  // sum p, sum depth, count
+    for (std::size_t i = 0; i < p.liquid.size(); ++i) {
+        const Real y = p.liquid.x[i][1];
+        if (y < Hs) vol += p.liquid.m[i] / rho0;
+        r.vmax = std::max(r.vmax, p.liquid.v[i].norm());
+        // Interior of the layer: the soil surface is smeared over the support (2h = 3 dp)
+        // and its transition zone deviates by up to 10 % at n = 0.2 (issue 3 note).
+        if (y > 3 * dp && y < Hs - 4 * dp) {
+            auto& l = layers[int(y / (2 * dp))];
+            l[0] += p.liquid.p[i];
+            l[1] += Hw - y;
+            l[2] += 1;
+        }
+    }
+    for (const auto& [k, l] : layers) r.worstPressure = std::max(r.worstPressure, std::abs(l[0] / (rho0 * g * l[1]) - 1));
+    r.theta = vol / (W * Hs);
+    return r;
+}
+
+}  // namespace
+
+TEST_CASE("saturated soil under still water: pore pressure and water content (check C2)", "[soil][physics]") {
+    for (Real n : {0.2, 0.5}) {
+        const auto r = saturatedSoil(n, "improved", 0.3);
+        REQUIRE(r.exitCode == 0);
+        INFO("n = " << n);
+        CHECK(std::abs(r.theta - n) <= 0.01);
+        CHECK(r.worstPressure <= 0.02);
+        CHECK(r.vmax < 0.01);
+    }
+}
+
+TEST_CASE("without modification 1 the liquid packs into the soil (the paper's 'previous' model)", "[soil][physics]") {
+    const Real n = 0.4;
+    const auto r = saturatedSoil(n, "previous", 0.1);
+    REQUIRE(r.exitCode == 0);
+    CHECK(r.theta > n + 0.03);
+}
