@@ -295,9 +295,10 @@ TEST_CASE("function object input errors name the file, line and valid choices", 
         const InputError e = errorOf([&] { make("bad { type probe; }", dir.str()); });
         CHECK(e.file() == "system/controlDict");
         CHECK(e.line() == 2);
-        for (const auto& t : {"probes", "lineSample", "surgeFront", "freeSurfaceHeight", "particleCount"})
+        for (const auto& t : {"probes", "lineSample", "surgeFront", "freeSurfaceHeight", "particleCount",
+                              "waterContent", "waterLevel"})
             CHECK_THAT(e.what(), Contains(t));
-        CHECK(functionObjectTypes().size() == 5);
+        CHECK(functionObjectTypes().size() == 7);
     }
     SECTION("a probe location with the wrong number of components names its line") {
         const InputError e = errorOf([&] {

@@ -192,10 +192,12 @@ TEST_CASE("fill: hydrostatic pressure and density", "[geometry]") {
 }
 
 TEST_CASE("fill: ids are unique across phases; overlaps replace unless keep", "[geometry]") {
+    // The soil shares the water's points (mixture); the dye replaces water (same phase).
     const std::string tank = "dimension 2; dp 0.1; regions { tank { shape box; min (0 0); max (2 1); phase wall; mode wallLayers; } "
                              "water { shape box; min (0 0); max (2 0.5); phase liquid; mode fill; } "
-                             "soil { shape box; min (0 0); max (1 0.5); phase solid; mode fill; density 1240; "
-                             "fields { porosity 0.4; } KEEP } }";
+                             "soil { shape box; min (0 0); max (1 0.5); phase solid; mode fill; porosity 0.4; soilDensity 2000; "
+                             "hydraulicConductivity 1e-3; fields { tag 3; } } "
+                             "dye { shape box; min (1.5 0); max (2 0.5); phase liquid; mode fill; velocity (1 0); KEEP } }";
     auto replaced = fill<2>(std::regex_replace(tank, std::regex("KEEP"), ""));
     const auto& P = replaced.particles;
     std::set<sph::Label> ids;
@@ -204,21 +206,34 @@ TEST_CASE("fill: ids are unique across phases; overlaps replace unless keep", "[
     CHECK(*ids.begin() == 0);
     CHECK(*ids.rbegin() == sph::Label(P.total() - 1));
     CHECK(P.solid.size() == 50);
-    CHECK(P.liquid.size() == 50);
-    CHECK(replaced.regions[2].replaced == 50);
-    CHECK(replaced.regions[1].final == 50);
+    CHECK(P.liquid.size() == 100);
+    CHECK(replaced.regions[2].replaced == 0);   // soil removes no water ...
+    CHECK(replaced.regions[1].inSoil == 50);    // ... it shares 50 points with it
+    CHECK(replaced.regions[3].replaced == 25);  // the dye replaces the water under it
+    CHECK(replaced.regions[1].final == 75);
     REQUIRE(P.solid.hasField("porosity"));
     CHECK(P.solid.extra.at("porosity")[0] == 0.4);
-    CHECK(P.solid.rho[0] == 1240);
-    CHECK(P.solid.m[0] == Approx(12.4));
+    CHECK(P.solid.extra.at("soilDensity")[0] == 2000);
+    CHECK(P.solid.extra.at("conductivity")[0] == 1e-3);
+    CHECK(P.solid.extra.at("tag")[0] == 3);
+    CHECK(P.solid.rho[0] == Approx(1200).epsilon(1e-14));  // rho_s (1 - n)
+    CHECK(P.solid.m[0] == Approx(12).epsilon(1e-14));
+    std::size_t moving = 0;
+    for (std::size_t k = 0; k < P.liquid.size(); ++k) {
+        moving += P.liquid.v[k][0] == 1;
+        CHECK(P.liquid.rho[k] == (P.liquid.x[k][0] < 1 ? Approx(400) : Approx(1000)));  // n rho0 in the soil
+    }
+    CHECK(moving == 25);
 
-    // keep yes: the soil yields, so it only takes the free points above the water.
+    // keep yes: the dye yields, so it only takes the free points above the water.
     const std::string keepTank = std::regex_replace(tank, std::regex("KEEP"), "keep yes;");
-    CHECK_THROWS_WITH(fill<2>(keepTank), Contains("region 'soil'") && Contains("taken by earlier regions"));
-    auto kept = fill<2>(std::regex_replace(keepTank, std::regex("max \\(1 0.5\\)"), "max (1 1)"));
-    CHECK(kept.particles.liquid.size() == 100);
-    CHECK(kept.particles.solid.size() == 50);
-    for (const auto& x : kept.particles.solid.x) CHECK(x[1] > 0.5);
+    CHECK_THROWS_WITH(fill<2>(keepTank), Contains("region 'dye'") && Contains("taken by earlier regions"));
+    auto kept = fill<2>(std::regex_replace(keepTank, std::regex("max \\(2 0.5\\); phase liquid; mode fill; velocity"),
+                                           "max (2 1); phase liquid; mode fill; velocity"));
+    CHECK(kept.particles.liquid.size() == 125);
+    CHECK(kept.regions[3].final == 25);
+    for (std::size_t k = 0; k < kept.particles.liquid.size(); ++k)
+        if (kept.particles.liquid.v[k][0] == 1) CHECK(kept.particles.liquid.x[k][1] > 0.5);
 }
 
 TEST_CASE("fill: a 3D box fill and its wall layers", "[geometry]") {
@@ -310,7 +325,7 @@ TEST_CASE("fill: input errors name the line and the choices", "[geometry]") {
     CHECK_THAT(err("dimension 4; dp 0.1; regions { }"), Contains("must be 2 or 3"));
     CHECK_THAT(err("dimension 2; dp 0.1; regions { }"), Contains("at least one region"));
     CHECK_THAT(err("dimension 2; dp 0.1; regions { a { shape box; min (0 0); max (1 1); phase solid; mode fill; } }"),
-               Contains("density"));
+               Contains("porosity"));
     CHECK_THAT(err("dimension 2; dp 0.1; regions { a { shape box; min (0 0); max (1 1); phase liquid; mode fill; radius 2; } }"),
                Contains("unknown keyword 'radius'"));
     CHECK_THAT(err("dimension 2; dp 0.1; regions { a { shape box; min (0 0); max (1 1); phase liquid; mode fill; open (ymax); } }"),
@@ -319,8 +334,9 @@ TEST_CASE("fill: input errors name the line and the choices", "[geometry]") {
                Contains("unknown face 'zmax'"));
     CHECK_THAT(err("dimension 2; dp 0.1; regions { a { shape box; min (0 0); max (1 1); phase wall; mode fill; hydrostatic yes; } }"),
                Contains("only for liquid"));
-    CHECK_THAT(err("dimension 2; dp 0.1; regions { a { shape box; min (0 0); max (1 1); phase solid; density 1; mode fill; fields { porosity 0.4; } } "
-                   "b { shape box; min (2 0); max (3 1); phase solid; density 1; mode fill; } }"),
+    const std::string soil = "porosity 0.4; soilDensity 2560; hydraulicConductivity 1e-4;";
+    CHECK_THAT(err("dimension 2; dp 0.1; regions { a { shape box; min (0 0); max (1 1); phase solid; " + soil + " mode fill; fields { tag 1; } } "
+                   "b { shape box; min (2 0); max (3 1); phase solid; " + soil + " mode fill; } }"),
                Contains("region 'b'") && Contains("same fields"));
     CHECK_THAT(err("dimension 3; dp 0.1; regions { a { shape cylinder; centre (0 0 0); radius 1; length 1; phase liquid; mode fill; } }", 3),
                Contains("axis"));

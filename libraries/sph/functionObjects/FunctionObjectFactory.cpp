@@ -6,6 +6,8 @@
 #include "sph/functionObjects/types/ParticleCount.hpp"
 #include "sph/functionObjects/types/Probes.hpp"
 #include "sph/functionObjects/types/SurgeFront.hpp"
+#include "sph/functionObjects/types/WaterContent.hpp"
+#include "sph/functionObjects/types/WaterLevel.hpp"
 
 namespace sph {
 
@@ -20,6 +22,8 @@ std::map<std::string, FunctionObjectConstructor<D>> table() {
     t[fo::SurgeFront<D>::typeName] = constructorOf<D, fo::SurgeFront<D>>();
     t[fo::FreeSurfaceHeight<D>::typeName] = constructorOf<D, fo::FreeSurfaceHeight<D>>();
     t[fo::ParticleCount<D>::typeName] = constructorOf<D, fo::ParticleCount<D>>();
+    t[fo::WaterContent<D>::typeName] = constructorOf<D, fo::WaterContent<D>>();
+    t[fo::WaterLevel<D>::typeName] = constructorOf<D, fo::WaterLevel<D>>();
     return t;
 }
 

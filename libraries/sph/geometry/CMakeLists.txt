@@ -9,6 +9,7 @@ add_library(sphGeometry STATIC
   StlShape.cpp
   ShapeFactory.cpp
   FillSpec.cpp
+  SoilSpec.cpp
   RegionFiller.cpp
 )
 target_link_libraries(sphGeometry PUBLIC sphCore PRIVATE ${VTK_LIBRARIES})

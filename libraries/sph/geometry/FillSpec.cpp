@@ -8,11 +8,14 @@
 namespace sph {
 
 bool FillSpec::needsLiquidProperties() const {
-    return std::any_of(regions.begin(), regions.end(), [](const RegionSpec& r) { return r.phase != Phase::solid; });
+    return std::any_of(regions.begin(), regions.end(), [](const RegionSpec& r) {
+        return r.phase != Phase::solid || r.soil.fromPermeability();  // K = kappa rho0 |g| / mu
+    });
 }
 
 bool FillSpec::needsGravity() const {
-    return std::any_of(regions.begin(), regions.end(), [](const RegionSpec& r) { return r.hydrostatic; });
+    return std::any_of(regions.begin(), regions.end(),
+                       [](const RegionSpec& r) { return r.hydrostatic || r.soil.fromPermeability(); });
 }
 
 int defaultWallLayers(Real smoothingLength) {
@@ -26,6 +29,10 @@ bool reservedField(const std::string& n) {
     static const std::vector<std::string> names{"id", "position", "velocity", "acceleration",
                                                 "density", "mass", "pressure"};
     return std::find(names.begin(), names.end(), n) != names.end();
+}
+
+bool isSoilField(const std::string& n) {
+    return n == soilField::porosity || n == soilField::soilDensity || n == soilField::conductivity;
 }
 
 RegionSpec readRegion(const Dictionary& r, const std::string& name, int dim) {
@@ -44,13 +51,23 @@ RegionSpec readRegion(const Dictionary& r, const std::string& name, int dim) {
     if (int(s.velocity.size()) != dim)
         r.fail("velocity", "expected " + std::to_string(dim) + " components (the case is " + std::to_string(dim) +
                                "D), got " + std::to_string(s.velocity.size()));
-    if (s.phase == Phase::solid) s.density = r.getPositive("density");
-    else if (r.found("density"))
-        r.fail("density", "is only for solid regions; liquid and wall particles take rho0 from constant/liquidProperties");
+    if (s.phase == Phase::solid) {
+        if (r.found("density"))
+            r.fail("density", "is not used for solid regions: give porosity and soilDensity (the dry density "
+                              "rho_s (1 - n) sets density and mass)");
+        s.soil = readSoilSpec(r);
+    } else {
+        if (r.found("density"))
+            r.fail("density", "is only for solid regions; liquid and wall particles take rho0 from constant/liquidProperties");
+        for (const auto& k : soilKeys())
+            if (r.found(k)) r.fail(k, "is only for solid regions (phase solid)");
+    }
     if (const Dictionary* f = r.subDictPtr("fields")) {
         for (const auto& k : f->keys()) {
             if (f->isDict(k)) f->fail(k, "expected a number (the field's initial value)");
             if (reservedField(k)) f->fail(k, "is a standard particle field; choose another name");
+            if (s.phase == Phase::solid && isSoilField(k))
+                f->fail(k, "is set from the region's porosity, soilDensity and permeability; give those instead");
             s.fields.emplace_back(k, f->get<double>(k));
         }
     } else if (r.found("fields")) {

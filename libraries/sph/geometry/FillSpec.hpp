@@ -4,6 +4,7 @@
 // (read by makeShape once the dimension is known).
 #include "sph/core/Types.hpp"
 #include "sph/dictionary/Dictionary.hpp"
+#include "sph/geometry/SoilSpec.hpp"
 #include "sph/solver/Schemes.hpp"
 
 #include <string>
@@ -23,8 +24,8 @@ struct RegionSpec {
     bool keep = false;               // yield to earlier regions instead of replacing their particles
     bool hydrostatic = false;        // liquid only: start at rest under gravity
     std::vector<double> velocity;    // `dimension` components
-    Real density = 0;                // solid only (liquid and wall use rho0)
-    std::vector<std::pair<std::string, Real>> fields;  // extra per-particle scalars
+    SoilSpec soil;                   // solid only: sets density, mass and the soil fields
+    std::vector<std::pair<std::string, Real>> fields;  // extra per-particle scalars (`fields { }`)
 };
 
 struct FillSpec {
@@ -33,8 +34,8 @@ struct FillSpec {
     int wallLayers = 3;
     std::vector<RegionSpec> regions;
 
-    bool needsLiquidProperties() const;  // any liquid or wall region
-    bool needsGravity() const;           // any hydrostatic region
+    bool needsLiquidProperties() const;  // any liquid or wall region, or a soil given by kappa
+    bool needsGravity() const;           // any hydrostatic region, or a soil given by kappa
 };
 
 // Enough layers for the kernel support 2h, h = smoothingLength * dp.

@@ -3,7 +3,9 @@
 #include "sph/geometry/Shape.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
@@ -15,10 +17,25 @@ namespace {
 template <int D>
 struct FillPoint {
     Vec<D> x;
+    LatticeKey key;
     Real rho = 0, p = 0;
     int region = 0;
     bool alive = true;
 };
+
+// Per lattice point, the index of its newest particle of each phase.
+constexpr std::size_t none = std::size_t(-1);
+using PointSlots = std::array<std::size_t, 3>;
+std::size_t& slot(PointSlots& s, Phase ph) { return s[static_cast<int>(ph)]; }
+
+// Whether a new particle of phase `incoming` displaces one of phase `present`
+// at its point: its own phase, and wall against liquid or solid. Liquid and
+// solid share space (mixture theory), so neither displaces the other.
+bool displaces(Phase incoming, Phase present) {
+    return incoming == present || incoming == Phase::wall || present == Phase::wall;
+}
+
+using FieldList = std::vector<std::pair<std::string, Real>>;
 
 InputError regionError(const RegionSpec& r, const std::string& msg) {
     return InputError("region '" + r.name + "': " + msg, r.dict.fileName(), r.dict.line());
@@ -29,7 +46,7 @@ template <int D>
 void setState(const RegionSpec& r, const FillEnvironment<D>& env, Real dp, std::vector<FillPoint<D>>& pts,
               std::size_t first) {
     if (r.phase == Phase::solid) {
-        for (std::size_t k = first; k < pts.size(); ++k) pts[k].rho = r.density;
+        for (std::size_t k = first; k < pts.size(); ++k) pts[k].rho = r.soil.dryDensity();
         return;
     }
     const TaitEOS& eos = *env.eos;
@@ -52,14 +69,15 @@ void setState(const RegionSpec& r, const FillEnvironment<D>& env, Real dp, std::
 
 // Extra fields of one phase: every contributing region must give the same
 // names, so no particle silently gets a 0 its model did not ask for.
-std::vector<std::string> phaseFields(const FillSpec& spec, const std::vector<RegionReport>& rep, Phase ph) {
+std::vector<std::string> phaseFields(const FillSpec& spec, const std::vector<FieldList>& fields,
+                                     const std::vector<RegionReport>& rep, Phase ph) {
     const RegionSpec* first = nullptr;
     std::vector<std::string> names;
     for (std::size_t i = 0; i < spec.regions.size(); ++i) {
         const RegionSpec& r = spec.regions[i];
         if (r.phase != ph || rep[i].final == 0) continue;
         std::vector<std::string> mine;
-        for (const auto& f : r.fields) mine.push_back(f.first);
+        for (const auto& f : fields[i]) mine.push_back(f.first);
         std::sort(mine.begin(), mine.end());
         if (!first) { first = &r; names = mine; continue; }
         if (mine != names) {
@@ -75,6 +93,33 @@ std::vector<std::string> phaseFields(const FillSpec& spec, const std::vector<Reg
     return names;
 }
 
+// K of a soil region: as given, or converted from kappa with the case's liquid and gravity.
+template <int D>
+Real soilConductivity(const RegionSpec& r, const FillEnvironment<D>& env, std::optional<PermeabilityConversion>& conv) {
+    if (!r.soil.fromPermeability()) return r.soil.conductivity;
+    if (!env.eos || !env.mu || !env.g)
+        throw regionError(r, "intrinsicPermeability needs rho0 and mu (constant/liquidProperties) and gravity "
+                             "(constant/g) for K = kappa rho0 |g| / mu; or give hydraulicConductivity");
+    if (!(*env.mu > 0)) throw regionError(r, "intrinsicPermeability needs mu > 0 in constant/liquidProperties");
+    if (!(env.g->norm() > 0)) throw regionError(r, "intrinsicPermeability needs a non-zero gravity in constant/g");
+    conv = PermeabilityConversion{r.soil.permeability, env.eos->rho0, env.g->norm(), *env.mu};
+    return conv->conductivity();
+}
+
+// A region's extra fields: a solid's soil fields (the names the solver reads),
+// then its own `fields { }`.
+template <int D>
+FieldList regionFields(const RegionSpec& r, const FillEnvironment<D>& env, std::optional<PermeabilityConversion>& conv) {
+    FieldList f;
+    if (r.phase == Phase::solid) {
+        f.emplace_back(soilField::porosity, r.soil.porosity);
+        f.emplace_back(soilField::soilDensity, r.soil.soilDensity);
+        f.emplace_back(soilField::conductivity, soilConductivity<D>(r, env, conv));
+    }
+    f.insert(f.end(), r.fields.begin(), r.fields.end());
+    return f;
+}
+
 }  // namespace
 
 template <int D>
@@ -84,35 +129,41 @@ FillResult<D> fillRegions(const FillSpec& spec, const FillEnvironment<D>& env) {
 
     // Every input error before any work.
     std::vector<std::unique_ptr<Shape<D>>> shapes;
+    std::vector<FieldList> fields;
+    std::vector<std::optional<PermeabilityConversion>> conversions(spec.regions.size());
     for (const RegionSpec& r : spec.regions) {
         shapes.push_back(makeShape<D>(r.dict, dp, r.mode == FillMode::wallLayers, env.caseDir));
         if (r.phase != Phase::solid && !env.eos)
             throw regionError(r, std::string(phaseName(r.phase)) + " particles need rho0 from constant/liquidProperties");
         if (r.hydrostatic && !(env.g && env.g->norm() > 0))
             throw regionError(r, "hydrostatic yes needs a non-zero gravity in constant/g");
+        fields.push_back(regionFields<D>(r, env, conversions[fields.size()]));
     }
 
     FillResult<D> out;
     std::vector<FillPoint<D>> pts;
-    std::unordered_map<LatticeKey, std::size_t, LatticeKeyHash> at;
+    std::unordered_map<LatticeKey, PointSlots, LatticeKeyHash> at;
     for (std::size_t i = 0; i < spec.regions.size(); ++i) {
         const RegionSpec& r = spec.regions[i];
         const Shape<D>& s = *shapes[i];
         const bool wall = r.mode == FillMode::wallLayers;
         RegionReport rep{r.name, r.shape, r.phase, r.mode};
+        rep.conversion = conversions[i];
         const std::size_t first = pts.size();
         std::size_t candidates = 0;
         forEachLatticePoint<D>(wall ? s.wallBounds(thickness) : s.fillBounds(), dp, [&](const LatticeKey& k, const Vec<D>& x) {
             if (wall ? !s.inWall(x, thickness) : !s.inside(x)) return;
             ++candidates;
-            auto it = at.find(k);
-            if (it != at.end() && pts[it->second].alive) {
-                if (r.keep) return;
-                pts[it->second].alive = false;
-                ++rep.replaced;
-            }
-            at[k] = pts.size();
-            pts.push_back({x, 0, 0, int(i), true});
+            PointSlots& here = at.try_emplace(k, PointSlots{none, none, none}).first->second;
+            auto inTheWay = [&](Phase ph) {
+                const std::size_t q = slot(here, ph);
+                return displaces(r.phase, ph) && q != none && pts[q].alive;
+            };
+            if (r.keep && std::any_of(std::begin(allPhases), std::end(allPhases), inTheWay)) return;
+            for (Phase ph : allPhases)
+                if (inTheWay(ph)) { pts[slot(here, ph)].alive = false; ++rep.replaced; }
+            slot(here, r.phase) = pts.size();
+            pts.push_back({x, k, 0, 0, int(i), true});
         });
         if (wall && s.solidInterior() && !r.keep) {
             const Aabb<D> b = s.fillBounds();
@@ -134,11 +185,21 @@ FillResult<D> fillRegions(const FillSpec& spec, const FillEnvironment<D>& env) {
     for (const auto& q : pts)
         if (q.alive) ++out.regions[q.region].final;
 
+    // Liquid in soil: bulk density n rho_free, so that the EOS, fed the intrinsic
+    // density rho/n (MODEL.md §4), gives the free water's pressure, kept as is.
+    for (auto& q : pts) {
+        if (!q.alive || spec.regions[q.region].phase != Phase::liquid) continue;
+        const std::size_t s = slot(at.at(q.key), Phase::solid);
+        if (s == none || !pts[s].alive) continue;
+        q.rho *= spec.regions[pts[s].region].soil.porosity;
+        ++out.regions[q.region].inSoil;
+    }
+
     Label nextId = 0;
     const Real volume = std::pow(dp, D);
     for (Phase ph : allPhases) {
         ParticleSet<D>& set = out.particles[ph];
-        const auto fieldNames = phaseFields(spec, out.regions, ph);
+        const auto fieldNames = phaseFields(spec, fields, out.regions, ph);
         for (const auto& n : fieldNames) set.extra[n];
         std::size_t n = 0;
         for (const auto& q : pts)
@@ -155,7 +216,7 @@ FillResult<D> fillRegions(const FillSpec& spec, const FillEnvironment<D>& env) {
             set.rho[k] = q.rho;
             set.m[k] = q.rho * volume;
             set.p[k] = q.p;
-            for (const auto& [name, value] : r.fields) set.extra[name][k] = value;
+            for (const auto& [name, value] : fields[q.region]) set.extra[name][k] = value;
             ++k;
         }
     }

@@ -2,14 +2,18 @@
 // shape parameter is an error instead of a silently ignored line.
 #include "sph/geometry/BoxShape.hpp"
 #include "sph/geometry/CylinderShape.hpp"
+#include "sph/geometry/SoilSpec.hpp"
 #include "sph/geometry/StlShape.hpp"
 #include "sph/dictionary/Dictionary.hpp"
 
 namespace sph {
 
 const std::vector<std::string>& commonRegionKeys() {
-    static const std::vector<std::string> keys{"shape", "phase", "mode", "keep", "velocity",
-                                               "density", "hydrostatic", "fields"};
+    static const std::vector<std::string> keys = [] {
+        std::vector<std::string> k{"shape", "phase", "mode", "keep", "velocity", "density", "hydrostatic", "fields"};
+        k.insert(k.end(), soilKeys().begin(), soilKeys().end());  // checked against the phase in FillSpec.cpp
+        return k;
+    }();
     return keys;
 }
 

@@ -44,8 +44,11 @@ template <int D>
 FillEnvironment<D> readEnvironment(const std::string& caseDir, const FillSpec& spec) {
     FillEnvironment<D> env;
     env.caseDir = caseDir;
-    if (spec.needsLiquidProperties())
-        env.eos = LiquidProperties::read(Dictionary::fromFile(caseDir + "/constant/liquidProperties")).eos;
+    if (spec.needsLiquidProperties()) {
+        const LiquidProperties lp = LiquidProperties::read(Dictionary::fromFile(caseDir + "/constant/liquidProperties"));
+        env.eos = lp.eos;
+        env.mu = lp.mu;
+    }
     if (spec.needsGravity()) env.g = readGravity<D>(Dictionary::fromFile(caseDir + "/constant/g"));
     return env;
 }
@@ -58,9 +61,12 @@ void printSummary(const std::vector<RegionReport>& regions) {
                   << std::setw(12) << (r.mode == FillMode::fill ? "fill" : "wallLayers") << r.final;
         if (r.replaced) std::cout << "  (replaced " << r.replaced << " earlier)";
         if (r.final != r.placed) std::cout << "  (" << r.placed - r.final << " of " << r.placed << " replaced by later regions)";
+        if (r.inSoil) std::cout << "  (" << r.inSoil << " in soil: density n rho)";
         if (r.final == 0) std::cout << "  WARNING: nothing left of this region";
         std::cout << "\n";
     }
+    for (const auto& r : regions)
+        if (r.conversion) std::cout << "Region " << r.name << ": " << describe(*r.conversion) << "\n";
 }
 
 template <int D>

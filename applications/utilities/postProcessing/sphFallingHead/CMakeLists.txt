@@ -1,0 +1,2 @@
+add_executable(sphFallingHead sphFallingHead.cpp LevelRecord.cpp)
+target_link_libraries(sphFallingHead PRIVATE sphCore)

@@ -1,0 +1,35 @@
+#pragma once
+// waterLevel: the water level in a standpipe or tube, from the volume of water
+// in it, as read off a graduated standpipe (falling-head test, check C3):
+//     standpipe { type waterLevel; min (0 0.1); max (0.01 0.5); up y; }
+// level = min.up + (sum over liquid particles in the box of m_j/rho0) / A, with
+// A the box's cross-section normal to `up` (2D: its width). Volume-based, so it
+// moves smoothly as water drains, not in dp steps as the top particle does. The
+// box should cover the water column only (not the soil below it) and reach above
+// the highest level. up: default the axis gravity acts along (y in 2D, z in 3D
+// when g is zero); the level is measured along +up.
+// Columns: time level.
+#include "sph/functionObjects/FunctionObject.hpp"
+#include "sph/functionObjects/types/SampleBox.hpp"
+
+namespace sph::fo {
+
+template <int D>
+class WaterLevel : public FunctionObject<D> {
+public:
+    static constexpr const char* typeName = "waterLevel";
+    WaterLevel(const std::string& name, const Dictionary& dict, const std::string& caseDir,
+               const std::string& startTimeName);
+    void execute(const SampleContext<D>& ctx, double t) override;
+
+    // The level (also used by the tests).
+    Real level(const SampleContext<D>& ctx) const;
+
+private:
+    int upAxis(const SampleContext<D>& ctx) const;
+
+    SampleBox<D> box_;
+    int up_ = -1;  // -1: from gravity
+};
+
+}  // namespace sph::fo
