@@ -183,8 +183,11 @@ TEST_CASE("saturated soil under still water: pore pressure and water content (ch
 }
 
 TEST_CASE("without modification 1 the liquid packs into the soil (the paper's 'previous' model)", "[soil][physics]") {
-    const Real n = 0.4;
-    const auto r = saturatedSoil(n, "previous", 0.1);
+    // EOS on the bulk density n rho: a tension that draws the water above into
+    // the pores until the liquid is at rho0 in bulk (theta -> 1). At n <= 0.5
+    // that tension blows the run up; at n = 0.7 it runs.
+    const Real n = 0.7;
+    const auto r = saturatedSoil(n, "previous", 0.2);
     REQUIRE(r.exitCode == 0);
-    CHECK(r.theta > n + 0.03);
+    CHECK(r.theta > n + 0.1);
 }

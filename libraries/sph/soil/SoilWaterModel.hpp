@@ -53,7 +53,10 @@ public:
             // smooth over h: start the liquid at the bulk density that the field
             // gives for its (hydrostatic) pressure, so the start is at rest.
             // (Rescaling the masses to the field as well made the start unstable.)
-            for (std::size_t i = 0; i < L.size(); ++i) L.rho[i] = w_.nEff[i] * lp_.eos.density(L.p[i]);
+            // (Only with modification 1: the 'previous' model keeps the file's bulk
+            // densities, whose EOS tension is what packs its liquid into the soil.)
+            if (sp_.porosityCorrection)
+                for (std::size_t i = 0; i < L.size(); ++i) L.rho[i] = w_.nEff[i] * lp_.eos.density(L.p[i]);
             pressures(p);
             wallState(p);
             forces(p);
