@@ -18,6 +18,13 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 DATA = os.path.join(HERE, "../../../../shared/validation/martin_moyce_1952.csv")
 
 
+def run_time(log):
+    """Last 'ClockTime = X s' of a solver log (wall time of the run)."""
+    import re
+    times = re.findall(r"ClockTime = ([0-9.]+) s", open(log).read()) if os.path.exists(log) else []
+    return float(times[-1]) if times else float("nan")
+
+
 def experiment():
     rows = [l.split(",") for l in open(DATA) if l[:1].isdigit()]
     return np.array([[float(t), float(z)] for t, z in rows])
@@ -45,12 +52,12 @@ def main(res):
         zs = np.interp(exp[:, 0], T, Z)
         mre = np.mean(np.abs(zs - exp[:, 1]) / exp[:, 1])
         v = speed(T, Z)
-        out.append((n, mre, v, v / vexp - 1))
+        out.append((n, mre, v, v / vexp - 1, run_time(os.path.join(HERE, f"aOverDp{n}", "log.liquidSph"))))
     lines = ["# Martin & Moyce (1952) dam break, check C4 (MODEL.md section 9)",
              f"# experiment front speed dZ/dT over 1.5 <= T <= 3: {vexp:.4f}",
-             "# a/dp  meanRelErrorZ  frontSpeed  speedError"]
-    for n, mre, v, e in out:
-        lines.append(f"{n:6d}  {mre:13.4f}  {v:10.4f}  {e:+10.4f}")
+             "# a/dp  meanRelErrorZ  frontSpeed  speedError  wallTime[s]"]
+    for n, mre, v, e, wt in out:
+        lines.append(f"{n:6d}  {mre:13.4f}  {v:10.4f}  {e:+10.4f}  {wt:11.1f}")
     if len(res) >= 2:
         (n1, (T1, Z1)), (n2, (T2, Z2)) = list(curves.items())[-2:]
         Tc = np.linspace(max(T1[0], T2[0]), 3.3, 200)

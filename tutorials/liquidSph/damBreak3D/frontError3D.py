@@ -15,3 +15,6 @@ m, me = (T >= 1.5) & (T <= 3), (exp[:, 0] >= 1.5) & (exp[:, 0] <= 3)
 v, ve = np.polyfit(T[m], Z[m], 1)[0], np.polyfit(exp[me, 0], exp[me, 1], 1)[0]
 print(f"# 3D dam break a/dp = {A / DP:.0f}: mean relative error in Z {np.mean(np.abs(zs - exp[:, 1]) / exp[:, 1]):.4f}, "
       f"front speed {v:.4f} vs experiment {ve:.4f} ({v / ve - 1:+.4f})")
+import re
+log = open(os.path.join(HERE, "log.liquidSph")).read()
+print(f"# run time (liquidSph wall clock): {float(re.findall(r'ClockTime = ([0-9.]+) s', log)[-1]):.1f} s")

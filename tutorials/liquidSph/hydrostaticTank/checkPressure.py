@@ -14,6 +14,13 @@ RHO0, G, H, WIDTH = 1000.0, 9.81, 1.0, 1.0
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
+def run_time(log):
+    """Last 'ClockTime = X s' of a solver log (wall time of the run)."""
+    import re
+    times = re.findall(r"ClockTime = ([0-9.]+) s", open(log).read()) if os.path.exists(log) else []
+    return float(times[-1]) if times else float("nan")
+
+
 def read_particles(path):
     text = open(path).read()
     header, data = text.split("\ndata\n", 1)
@@ -51,6 +58,7 @@ def main():
     count = np.loadtxt(os.path.join(HERE, "postProcessing/count/0/count.dat"), comments="#")
     ke = count[:, 4]
     lines.append(f"# kinetic energy: max {ke.max():.4g} J/m, at end {ke[-1]:.4g} J/m")
+    lines.append(f"# run time (liquidSph wall clock): {run_time(os.path.join(HERE, 'log.liquidSph')):.1f} s")
     verdict = worst <= 0.01 and outside == 0 and len(liq) == n0
     lines.append("# C1 " + ("PASSED" if verdict else "FAILED"))
     text = "\n".join(lines)

@@ -11,6 +11,13 @@ F, NU, L = 1e-4, 1e-6, 1e-3
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
+def run_time(log):
+    """Last 'ClockTime = X s' of a solver log (wall time of the run)."""
+    import re
+    times = re.findall(r"ClockTime = ([0-9.]+) s", open(log).read()) if os.path.exists(log) else []
+    return float(times[-1]) if times else float("nan")
+
+
 def analytic(y, t):
     u = F / (2 * NU) * y * (L - y)
     for n in range(60):
@@ -37,6 +44,7 @@ def main():
         lines.append(f"{t:8.3f}  {l2:8.4f}  {u.max():.5e}  {ua.max():.5e}")
         if name in ("0.05", "0.1", "0.2", "1"):
             shown.append((t, y, u))
+    lines.append(f"# run time (liquidSph wall clock): {run_time(os.path.join(HERE, 'log.liquidSph')):.1f} s")
     text = "\n".join(lines)
     open(os.path.join(HERE, "profileError.dat"), "w").write(text + "\n")
     print(text)
