@@ -1,4 +1,5 @@
 // Tests for the OpenFOAM-style dictionary reader (sph::Dictionary).
+#include "../support/ScratchDir.hpp"
 #include "sph/dictionary/Dictionary.hpp"
 #include "sph/dictionary/InputError.hpp"
 #include "sph/dictionary/Tokenizer.hpp"
@@ -19,29 +20,7 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-// A scratch folder under the system temp dir, removed afterwards.
-struct TempDir {
-    fs::path root;
-    TempDir() {
-        std::random_device rd;
-        root = fs::temp_directory_path() / ("sphDictionaryTest-" + std::to_string(rd()) + std::to_string(rd()));
-        fs::create_directories(root);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(root, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-
-    // Writes `text` to root/rel and returns the full path.
-    std::string write(const std::string& rel, const std::string& text) const {
-        const fs::path p = root / rel;
-        fs::create_directories(p.parent_path());
-        std::ofstream(p) << text;
-        return p.string();
-    }
-};
+using sph::testsupport::TempDir;
 
 // Runs `f`, which must throw InputError, and returns the error.
 InputError errorOf(const std::function<void()>& f) {

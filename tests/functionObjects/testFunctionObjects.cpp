@@ -1,6 +1,7 @@
 // Tests for the function objects (probes, lineSample, surgeFront,
 // freeSurfaceHeight, particleCount) and the sphPostProcess utility, on a
 // hand-built hydrostatic block of liquid whose answers are known exactly.
+#include "../support/ScratchDir.hpp"
 #include "sph/dictionary/Dictionary.hpp"
 #include "sph/dictionary/InputError.hpp"
 #include "sph/functionObjects/FunctionObject.hpp"
@@ -31,25 +32,7 @@ constexpr Real dp = 0.01, rho0 = 1000, gAcc = 9.81;
 constexpr int nx = 40, ny = 20;  // block 0.4 m x 0.2 m, particle centres at (i + 1/2) dp
 constexpr Real H = ny * dp;
 
-struct TempDir {
-    fs::path root;
-    TempDir() {
-        std::random_device rd;
-        root = fs::temp_directory_path() / ("sphFunctionObjectsTest-" + std::to_string(rd()) + std::to_string(rd()));
-        fs::create_directories(root);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(root, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    std::string str() const { return root.string(); }
-    void write(const std::string& rel, const std::string& text) const {
-        fs::create_directories((root / rel).parent_path());
-        std::ofstream(root / rel) << text;
-    }
-};
+using sph::testsupport::TempDir;
 
 void addLiquid(Particles<2>& p, const Vec<2>& x, const Vec<2>& v) {
     auto& L = p.liquid;

@@ -1,5 +1,6 @@
 // Tests for the soil function objects waterContent and waterLevel on
 // hand-built lattices whose answers are exact (volumes, no kernel).
+#include "../support/ScratchDir.hpp"
 #include "sph/dictionary/Dictionary.hpp"
 #include "sph/dictionary/InputError.hpp"
 #include "sph/functionObjects/FunctionObject.hpp"
@@ -25,20 +26,7 @@ namespace {
 
 constexpr Real dp = 0.01, rho0 = 1000, rhoS = 2560;
 
-struct TempDir {
-    fs::path root;
-    TempDir() {
-        std::random_device rd;
-        root = fs::temp_directory_path() / ("sphSoilFoTest-" + std::to_string(rd()) + std::to_string(rd()));
-        fs::create_directories(root);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(root, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-};
+using sph::testsupport::TempDir;
 
 template <int D>
 void add(ParticleSet<D>& s, const Vec<D>& x, Real rho) {

@@ -1,5 +1,6 @@
 // Tests for the sphFill geometry (lattice, shapes, region filler) and, through
 // their binaries, the case utilities sphFill, sphDictionary and sphListTimes.
+#include "../support/ScratchDir.hpp"
 #include "sph/dictionary/Dictionary.hpp"
 #include "sph/geometry/RegionFiller.hpp"
 #include "sph/io/ParticleFile.hpp"
@@ -62,26 +63,7 @@ Real distanceToBox(const sph::Vec<D>& x, const sph::Vec<D>& lo, const sph::Vec<D
     return (lo - x).cwiseMax(x - hi).cwiseMax(sph::Vec<D>::Zero()).norm();
 }
 
-struct TempDir {
-    fs::path root;
-    TempDir() {
-        std::random_device rd;
-        root = fs::temp_directory_path() / ("sphFillTest-" + std::to_string(rd()) + std::to_string(rd()));
-        fs::create_directories(root);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(root, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    std::string write(const std::string& rel, const std::string& text) const {
-        const fs::path p = root / rel;
-        fs::create_directories(p.parent_path());
-        std::ofstream(p) << text;
-        return p.string();
-    }
-};
+using sph::testsupport::TempDir;
 
 // An ASCII STL of the box [lo, hi]^3, triangles facing out (or in, if `flip`).
 std::string cubeStl(Real lo, Real hi, bool flip = false) {

@@ -49,25 +49,7 @@ public:
     }
 
     StepLimit stableStep(const Particles<D>& p) const override {
-        Real v2 = 0, a2 = 0;
-        const auto& L = p.liquid;
-        const long N = static_cast<long>(L.size());
-#pragma omp parallel for reduction(max : v2, a2)
-        for (long i = 0; i < N; ++i) {
-            v2 = std::max(v2, L.v[i].squaredNorm());
-            a2 = std::max(a2, L.a[i].squaredNorm());
-        }
-        const Real h = kernel_.h();
-        StepLimit lim{maxCo_ * h / (lp_.eos.c0 + std::sqrt(v2)), "acoustic"};
-        if (lp_.mu > 0) {
-            const Real dv = s_.viscousFactor * h * h / lp_.nu();
-            if (dv < lim.dt) lim = {dv, "viscous"};
-        }
-        if (a2 > 0) {
-            const Real da = s_.forceFactor * std::sqrt(h / std::sqrt(a2));
-            if (da < lim.dt) lim = {da, "force"};
-        }
-        return lim;
+        return liquidStepLimit(p.liquid, kernel_.h(), lp_.eos.c0, maxCo_, lp_.nu(), s_.viscousFactor, s_.forceFactor);
     }
     void setMaxCo(Real c) { maxCo_ = c; }
 

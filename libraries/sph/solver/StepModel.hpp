@@ -5,6 +5,8 @@
 #include "sph/neighbours/CellList.hpp"
 #include "sph/particles/ParticleSet.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <string>
 
@@ -49,6 +51,31 @@ void collectLeaving(ParticleSet<D>& L, const Box<D>& box, long bad, long outside
         rep.lost.append(lost);
     }
     L.erase(drop);
+}
+
+// The liquid's adaptive step (MODEL.md §8): min of the acoustic CFL limit
+// maxCo h/(c0 + |v|max), the viscous limit viscousFactor h^2/nu and the force
+// limit forceFactor sqrt(h/|a|max), naming the one that set it.
+template <int D>
+StepLimit liquidStepLimit(const ParticleSet<D>& L, Real h, Real c0, Real maxCo, Real nu, Real viscousFactor,
+                          Real forceFactor) {
+    Real v2 = 0, a2 = 0;
+    const long N = static_cast<long>(L.size());
+#pragma omp parallel for reduction(max : v2, a2)
+    for (long i = 0; i < N; ++i) {
+        v2 = std::max(v2, L.v[i].squaredNorm());
+        a2 = std::max(a2, L.a[i].squaredNorm());
+    }
+    StepLimit lim{maxCo * h / (c0 + std::sqrt(v2)), "acoustic"};
+    if (nu > 0) {
+        const Real dv = viscousFactor * h * h / nu;
+        if (dv < lim.dt) lim = {dv, "viscous"};
+    }
+    if (a2 > 0) {
+        const Real da = forceFactor * std::sqrt(h / std::sqrt(a2));
+        if (da < lim.dt) lim = {da, "force"};
+    }
+    return lim;
 }
 
 template <int D>
