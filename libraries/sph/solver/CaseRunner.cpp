@@ -155,6 +155,9 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
     using clock = std::chrono::steady_clock;
     const auto wallStart = clock::now();
     const std::clock_t cpuStart = std::clock();
+    // Installed first: a signal during setup still ends in a clean write after the first step.
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
     const std::string caseDir = opt.caseDir;
     const std::string caseName = fs::absolute(caseDir).lexically_normal().filename().string().empty()
                                      ? fs::absolute(caseDir).lexically_normal().parent_path().filename().string()
@@ -264,9 +267,6 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
     // Initial VTK frame so the series starts at the start time.
     if (!ts.fromSolver || series.nextIndex() == 0) writeVtkNow();
     for (auto& fo : fos) if (fo->due(t, index, true)) fo->execute(ctx(), t);
-
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
 
     std::cout << "Starting time loop\n\n";
     double nextWrite = tc.writeControl == TimeControl::WriteControl::timeStep ? 0 : tc.nextWriteTime(t);
