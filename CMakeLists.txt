@@ -20,6 +20,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 add_subdirectory(libraries)
 add_subdirectory(applications)
+add_subdirectory(benchmarks)
 
 option(SOILSPH_BUILD_TESTS "Build the Catch2 test suite" ON)
 if(SOILSPH_BUILD_TESTS)

@@ -7,6 +7,7 @@
 #include "sph/io/VtkWriter.hpp"
 
 #include <omp.h>
+#include <sys/resource.h>
 
 #include <atomic>
 #include <chrono>
@@ -71,6 +72,13 @@ std::string isoNow() {
     char buf[64];
     std::strftime(buf, sizeof buf, "%b %d %Y  %H:%M:%S", std::localtime(&t));
     return buf;
+}
+
+// Peak resident memory of the process (Linux reports ru_maxrss in KiB).
+double peakMemoryMiB() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_maxrss) / 1024.0;
 }
 
 std::string fmtSeconds(double s) {
@@ -360,7 +368,9 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
     const double steps = double(index - ts.index);
     std::cout << "    " << std::left << std::setw(20) << "other" << std::right << std::fixed << std::setprecision(2) << std::setw(10)
               << wall - accounted << " s\n" << std::defaultfloat
-              << "Steps " << long(steps) << ", particle-steps/s " << (wall > 0 ? steps * double(p.liquid.size()) / wall : 0) << "\n\n"
+              << "Steps " << long(steps) << ", particle-steps/s " << (wall > 0 ? steps * double(p.liquid.size()) / wall : 0) << "\n"
+              << "Peak memory " << std::fixed << std::setprecision(1) << peakMemoryMiB() << " MiB (" << std::setprecision(0)
+              << peakMemoryMiB() * 1048576.0 / double(std::max<std::size_t>(1, p.total())) << " bytes per particle)\n\n" << std::defaultfloat
               << "ExecutionTime = " << std::fixed << std::setprecision(2) << double(std::clock() - cpuStart) / CLOCKS_PER_SEC
               << " s  ClockTime = " << wall << " s\n\nEnd\n" << std::defaultfloat;
     return 0;
