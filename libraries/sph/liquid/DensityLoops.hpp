@@ -3,6 +3,7 @@
 // diffusion, or summation density. One gather loop per particle (deterministic
 // with any thread count, so a restart reproduces an uninterrupted run).
 #include "sph/neighbours/CellList.hpp"
+#include "sph/neighbours/NeighbourList.hpp"
 #include "sph/particles/ParticleSet.hpp"
 #include "sph/solver/Schemes.hpp"
 
@@ -22,7 +23,7 @@ struct DensityParams {
 // Fourtakas et al. (2019): the hydrostatic part rho0 g.x_ji/c0^2 is removed from
 // rho_j - rho_i, so a still tank is not diffused (check C1).
 template <int D, class K, DensityDiffusion Diff>
-void continuityRate(ParticleSet<D>& liq, const CellList<D>& liqCells, const ParticleSet<D>& wall,
+void continuityRate(ParticleSet<D>& liq, const NeighbourList<D>& liqPairs, const ParticleSet<D>& wall,
                     const std::vector<Real>& wallVolume, const CellList<D>& wallCells, const K& kernel,
                     const DensityParams<D>& prm) {
     const Real R = kernel.radius();
@@ -34,8 +35,7 @@ void continuityRate(ParticleSet<D>& liq, const CellList<D>& liqCells, const Part
         const Vec<D> xi = liq.x[i], vi = liq.v[i];
         const Real rhoi = liq.rho[i];
         Real div = 0, diff = 0;
-        liqCells.forNeighbours(xi, liq.x, R, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
-            if (j == std::uint32_t(i)) return;
+        liqPairs.forEach(i, liq.x, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
             const Real F = kernel.F(std::sqrt(r2));
             const Real Vj = liq.m[j] / liq.rho[j];
             div += Vj * (vi - liq.v[j]).dot(xij) * F;
@@ -57,14 +57,14 @@ void continuityRate(ParticleSet<D>& liq, const CellList<D>& liqCells, const Part
 // rho_i = sum_j m_j W_ij over liquid and wall particles (Adami et al. 2012);
 // a wall particle counts as liquid at rest density in its volume.
 template <int D, class K>
-void summationDensity(ParticleSet<D>& liq, const CellList<D>& liqCells, const ParticleSet<D>& wall,
+void summationDensity(ParticleSet<D>& liq, const NeighbourList<D>& liqPairs, const ParticleSet<D>& wall,
                       const CellList<D>& wallCells, const K& kernel) {
     const Real R = kernel.radius();
     const long N = static_cast<long>(liq.size());
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < N; ++i) {
-        Real rho = 0;
-        liqCells.forNeighbours(liq.x[i], liq.x, R, [&](std::uint32_t j, const Vec<D>&, Real r2) {
+        Real rho = liq.m[i] * kernel.W(0);
+        liqPairs.forEach(i, liq.x, [&](std::uint32_t j, const Vec<D>&, Real r2) {
             rho += liq.m[j] * kernel.W(std::sqrt(r2));
         });
         wallCells.forNeighbours(liq.x[i], wall.x, R, [&](std::uint32_t j, const Vec<D>&, Real r2) {

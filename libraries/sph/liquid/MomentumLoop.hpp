@@ -3,6 +3,7 @@
 // Morris et al. (1997) laminar viscosity, optional Monaghan artificial
 // viscosity, and gravity. Walls enter with their Adami pressure and ghost velocity.
 #include "sph/neighbours/CellList.hpp"
+#include "sph/neighbours/NeighbourList.hpp"
 #include "sph/particles/ParticleSet.hpp"
 #include "sph/solver/Schemes.hpp"
 
@@ -18,7 +19,7 @@ struct MomentumParams {
 };
 
 template <int D, class K, Viscosity Visc>
-void liquidAcceleration(ParticleSet<D>& liq, const CellList<D>& liqCells, const ParticleSet<D>& wall,
+void liquidAcceleration(ParticleSet<D>& liq, const NeighbourList<D>& liqPairs, const ParticleSet<D>& wall,
                         const std::vector<Real>& wallVolume, const CellList<D>& wallCells, const K& kernel,
                         const MomentumParams<D>& prm) {
     constexpr bool laminar = Visc != Viscosity::artificial;
@@ -51,8 +52,7 @@ void liquidAcceleration(ParticleSet<D>& liq, const CellList<D>& liqCells, const 
                 }
             }
         };
-        liqCells.forNeighbours(xi, liq.x, R, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
-            if (j == std::uint32_t(i)) return;
+        liqPairs.forEach(i, liq.x, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
             pair(liq.m[j], liq.p[j], liq.rho[j], liq.v[j], xij, r2);
         });
         wallCells.forNeighbours(xi, wall.x, R, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {

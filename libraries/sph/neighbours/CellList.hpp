@@ -89,14 +89,22 @@ public:
     template <class F>
     void forNeighbours(const Vec<D>& xi, const std::vector<Vec<D>>& xj, Real r, F&& f) const {
         const Real r2max = r * r;
+        forCandidates(xi, xj, r, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
+            if (r2 < r2max) f(j, xij, r2);
+        });
+    }
+
+    // Calls f(j, xij, r2) for every particle of the cells within reach r,
+    // without the distance test (for branch-free callers such as NeighbourList).
+    template <class F>
+    void forCandidates(const Vec<D>& xi, const std::vector<Vec<D>>& xj, Real r, F&& f) const {
         std::array<int, D> c;
         for (int d = 0; d < D; ++d) c[d] = cellCoord(xi[d], d);
         auto visit = [&](std::size_t cell, const Vec<D>& shift) {
             for (std::uint32_t k = start_[cell], e = start_[cell + 1]; k < e; ++k) {
                 const std::uint32_t j = order_[k];
                 const Vec<D> xij = xi - xj[j] - shift;
-                const Real r2 = xij.squaredNorm();
-                if (r2 < r2max) f(j, xij, r2);
+                f(j, xij, xij.squaredNorm());
             }
         };
         // Cells as far as r reaches (one ring when r <= cell size; more for

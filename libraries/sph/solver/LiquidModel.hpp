@@ -37,8 +37,9 @@ public:
         wallVolume_.resize(p.wall.size());
         for (std::size_t w = 0; w < p.wall.size(); ++w) wallVolume_[w] = p.wall.m[w] / lp_.eos.rho0;
         liqCells_.build(p.liquid.x);
+        liqPairs_.build(p.liquid.x, liqCells_, kernel_.radius());
         if (freshStart) {
-            if (s_.density == DensityMethod::summation) summationDensity<D, K>(p.liquid, liqCells_, p.wall, wallCells_, kernel_);
+            if (s_.density == DensityMethod::summation) summationDensity<D, K>(p.liquid, liqPairs_, p.wall, wallCells_, kernel_);
             pressures(p);
             adamiWallState<D, K>(p.wall, p.liquid, liqCells_, kernel_, lp_.eos, g_);
             forces(p);
@@ -68,11 +69,12 @@ public:
                 L.permute(liqCells_.order());
                 liqCells_.build(L.x);
             }
+            liqPairs_.build(L.x, liqCells_, kernel_.radius());
         }
         {
             typename Timers::Scope t(this->timers_, "density");
             if (s_.density == DensityMethod::summation) {
-                summationDensity<D, K>(L, liqCells_, p.wall, wallCells_, kernel_);
+                summationDensity<D, K>(L, liqPairs_, p.wall, wallCells_, kernel_);
             } else {
                 continuityDispatch(p);
                 const long N = static_cast<long>(L.size());
@@ -123,17 +125,17 @@ private:
 
     void continuityDispatch(Particles<D>& p) {
         switch (s_.diffusion) {
-            case DensityDiffusion::none: continuityRate<D, K, DensityDiffusion::none>(p.liquid, liqCells_, p.wall, wallVolume_, wallCells_, kernel_, dens_); break;
-            case DensityDiffusion::Molteni: continuityRate<D, K, DensityDiffusion::Molteni>(p.liquid, liqCells_, p.wall, wallVolume_, wallCells_, kernel_, dens_); break;
-            case DensityDiffusion::Fourtakas: continuityRate<D, K, DensityDiffusion::Fourtakas>(p.liquid, liqCells_, p.wall, wallVolume_, wallCells_, kernel_, dens_); break;
+            case DensityDiffusion::none: continuityRate<D, K, DensityDiffusion::none>(p.liquid, liqPairs_, p.wall, wallVolume_, wallCells_, kernel_, dens_); break;
+            case DensityDiffusion::Molteni: continuityRate<D, K, DensityDiffusion::Molteni>(p.liquid, liqPairs_, p.wall, wallVolume_, wallCells_, kernel_, dens_); break;
+            case DensityDiffusion::Fourtakas: continuityRate<D, K, DensityDiffusion::Fourtakas>(p.liquid, liqPairs_, p.wall, wallVolume_, wallCells_, kernel_, dens_); break;
         }
     }
 
     void forces(Particles<D>& p) {
         switch (s_.viscosity) {
-            case Viscosity::laminar: liquidAcceleration<D, K, Viscosity::laminar>(p.liquid, liqCells_, p.wall, wallVolume_, wallCells_, kernel_, mom_); break;
-            case Viscosity::artificial: liquidAcceleration<D, K, Viscosity::artificial>(p.liquid, liqCells_, p.wall, wallVolume_, wallCells_, kernel_, mom_); break;
-            case Viscosity::laminarArtificial: liquidAcceleration<D, K, Viscosity::laminarArtificial>(p.liquid, liqCells_, p.wall, wallVolume_, wallCells_, kernel_, mom_); break;
+            case Viscosity::laminar: liquidAcceleration<D, K, Viscosity::laminar>(p.liquid, liqPairs_, p.wall, wallVolume_, wallCells_, kernel_, mom_); break;
+            case Viscosity::artificial: liquidAcceleration<D, K, Viscosity::artificial>(p.liquid, liqPairs_, p.wall, wallVolume_, wallCells_, kernel_, mom_); break;
+            case Viscosity::laminarArtificial: liquidAcceleration<D, K, Viscosity::laminarArtificial>(p.liquid, liqPairs_, p.wall, wallVolume_, wallCells_, kernel_, mom_); break;
         }
     }
 
@@ -145,6 +147,7 @@ private:
     K kernel_;
     Real maxCo_ = 0.25;
     CellList<D> liqCells_, wallCells_;
+    NeighbourList<D> liqPairs_;  // liquid-liquid pairs of this step, shared by the loops
     std::vector<Real> wallVolume_;  // m/rho0: the lattice volume of each wall particle
     DensityParams<D> dens_;
     MomentumParams<D> mom_;
