@@ -280,9 +280,15 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
     double nextWrite = tc.writeControl == TimeControl::WriteControl::timeStep ? 0 : tc.nextWriteTime(t);
     const double tEps = 1e-12 * std::max(1.0, tc.endTime);
     StepLimit lim;
+    double firstDt = 0;
+    bool collapsed = false;
     while (t < tc.endTime - tEps) {
         lim = model->stableStep(p);
         double dt = tc.adjustTimeStep ? std::min<double>(lim.dt, tc.maxDeltaT) : tc.deltaT;
+        if (firstDt == 0) firstDt = dt;
+        // A step collapsed far below the first one means a blow-up in progress
+        // (accelerations running away): stop with the report instead of crawling on.
+        if (tc.adjustTimeStep && dt < 1e-3 * firstDt) collapsed = true;
         double tTarget = -1;  // exact time to land on, so writes fall on round times
         if (tc.writeControl == TimeControl::WriteControl::adjustableRunTime) {
             if (t + dt >= nextWrite - tEps) { dt = nextWrite - t; tTarget = nextWrite; }
@@ -297,14 +303,17 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
         dtLast = dt;
         outflowTotal += double(rep.outflow);
 
-        if (rep.nonFinite || !rep.lost.empty()) {
+        if (rep.nonFinite || !rep.lost.empty() || collapsed) {
             if (!rep.lost.empty()) {
                 lostTotal += double(rep.lost.size());
                 writeVtk<D>(caseDir + "/VTK/" + caseName + "_lost_" + std::to_string(index) + ".vtk", rep.lost, false, "lost particles");
             }
-            if (rep.nonFinite || lostTotal > maxLostFraction * double(N0)) {
+            if (rep.nonFinite || collapsed || lostTotal > maxLostFraction * double(N0)) {
                 std::ostringstream why;
-                if (rep.nonFinite)
+                if (collapsed)
+                    why << "the time step collapsed to " << dt << " s (limited by " << lim.limiter << "), below 1/1000 of the first step "
+                        << firstDt << " s";
+                else if (rep.nonFinite)
                     why << "non-finite position or velocity of particle " << rep.badId << " near (" << rep.badPosition.transpose() << ")";
                 else
                     why << rep.lost.size() << " liquid particle(s) left the domain (first id " << rep.lost.id.front()
