@@ -45,14 +45,14 @@ def prepare(name, source, edits):
     return case
 
 
-def solve(case, threads):
+def solve(case, threads, solver="liquidSph"):
     for d in os.listdir(case):
         if d[0].isdigit() and d != "0":
             shutil.rmtree(os.path.join(case, d))
     shutil.rmtree(os.path.join(case, "VTK"), ignore_errors=True)
     shutil.rmtree(os.path.join(case, "postProcessing"), ignore_errors=True)
-    log = run([os.path.join(BIN, "liquidSph"), "-case", case], threads=threads)
-    open(os.path.join(case, f"log.liquidSph.{threads}"), "w").write(log)
+    log = run([os.path.join(BIN, solver), "-case", case], threads=threads)
+    open(os.path.join(case, f"log.{solver}.{threads}"), "w").write(log)
     n = sum(int(v) for v in re.search(r"particles: liquid (\d+), solid (\d+), wall (\d+)", log).groups()[:1])
     total = sum(int(v) for v in re.search(r"particles: liquid (\d+), solid (\d+), wall (\d+)", log).groups())
     steps = int(re.search(r"^Steps (\d+)", log, re.M).group(1))
@@ -76,7 +76,7 @@ def main(full):
             r = solve(case, threads)
             rows.append(dict(benchmark=name, dim=dim, threads=threads, **r))
             print(rows[-1], flush=True)
-        ideal = run([os.path.join(BIN, "sphIdealPass")], threads=threads)
+        ideal = run([os.path.join(BIN, "sphIdealPass"), "-passes", "400"], threads=threads)  # ~1-2 s: above the noise
         m = re.search(r"particles (\d+) neighbours/particle ([0-9.]+) particle-steps/s ([0-9.e+]+) ns/interaction ([0-9.]+)", ideal)
         rows.append(dict(benchmark="ideal force pass 2D", dim=2, threads=threads, particles=int(m.group(1)),
                          particle_steps_per_s=float(m.group(3)), ns_per_interaction=float(m.group(4))))
@@ -95,6 +95,25 @@ def main(full):
         r = solve(case, 2)
         rows.append(dict(benchmark="cost growth 2D", dim=2, threads=2, **r))
         print(rows[-1], flush=True)
+    # What a scene does not use: the liquid-only dam break in the two-phase solver,
+    # and a fixed soil skeleton against the same liquid without soil.
+    r = solve(ref, 2, "soilWaterSph")
+    rows.append(dict(benchmark="damBreakReference 2D in soilWaterSph", dim=2, threads=2, **r))
+    print(rows[-1], flush=True)
+    soilEdits = [("system/fillDict", "dp", "0.0025"), ("system/fillDict", "regions/floor/max", "(0.2 0)"),
+                 ("system/fillDict", "regions/soil/max", "(0.2 0.08)"), ("system/fillDict", "regions/water/max", "(0.2 0.16)"),
+                 ("constant/domain", "max", "(0.2 0.3)"), ("system/controlDict", "endTime", "0.02"),
+                 ("system/controlDict", "writeInterval", "0.02"), ("system/controlDict", "functions", "{}")]
+    withSoil = prepare("soilLayer", os.path.join(ROOT, "tutorials/soilWaterSph/saturatedSoil"), soilEdits)
+    r = solve(withSoil, 2, "soilWaterSph")
+    rows.append(dict(benchmark="saturated soil layer (fixed skeleton)", dim=2, threads=2, **r))
+    print(rows[-1], flush=True)
+    noSoil = prepare("soilLayerWithoutSoil", os.path.join(ROOT, "tutorials/soilWaterSph/saturatedSoil"),
+                     soilEdits + [("system/fillDict", "regions/soil/porosity", "0.999")])
+    os.remove(os.path.join(noSoil, "0", "solid"))  # the same liquid particles, no skeleton
+    r = solve(noSoil, 2, "soilWaterSph")
+    rows.append(dict(benchmark="same liquid without soil", dim=2, threads=2, **r))
+    print(rows[-1], flush=True)
     if full:
         case = prepare("damBreakReferenceFull", os.path.join(ROOT, "benchmarks/cases/damBreakReference"), [])
         r = solve(case, 2)
@@ -139,6 +158,13 @@ def report(rows):
         s, i = get("damBreakReference 2D", t), get("ideal force pass 2D", t)
         if s and i:
             lines.append(f"- {t} thread(s): solver at {100 * s['particle_steps_per_s'] / i['particle_steps_per_s']:.0f} % of the idealised force pass.")
+    l2, sw = get("damBreakReference 2D", 2), get("damBreakReference 2D in soilWaterSph", 2)
+    if l2 and sw:
+        lines.append(f"- Liquid-only dam break in soilWaterSph: {100 * (l2['particle_steps_per_s'] / sw['particle_steps_per_s'] - 1):+.1f} % time per step against liquidSph (target within 5 %).")
+    ws, ns = get("saturated soil layer (fixed skeleton)", 2), get("same liquid without soil", 2)
+    if ws and ns:
+        cost = lambda r: r["compute_s"] / r["steps"]
+        lines.append(f"- Fixed soil skeleton: {100 * (cost(ws) / cost(ns) - 1):+.0f} % time per step against the same liquid without soil (target at most +30 %).")
     s1, s2 = get("damBreakReference 2D", 1), get("damBreakReference 2D", 2)
     if s1 and s2:
         lines.append(f"- 2 threads / 1 thread: {s2['particle_steps_per_s'] / s1['particle_steps_per_s']:.2f}x (target 1.8x).")

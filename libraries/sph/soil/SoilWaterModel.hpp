@@ -132,6 +132,8 @@ private:
         sc_.trueVolume.resize(S.size());
         sc_.bulkVolume.resize(S.size());
         sc_.gOverK.resize(S.size());
+        solidCells_.build(S.x);
+        if (S.empty()) return;  // the two-phase model on liquid alone (pressureGradient volume without soil)
         for (const char* f : {"porosity", "soilDensity", "conductivity"})
             if (!S.extra.count(f))
                 throw std::runtime_error(std::string("solid particles lack the field '") + f + "' (fill the soil with sphFill: porosity, soilDensity, hydraulicConductivity)");
@@ -143,7 +145,6 @@ private:
             sc_.bulkVolume[j] = sc_.trueVolume[j] / (1 - n[j]);
             sc_.gOverK[j] = g_.norm() / Kc[j];
         }
-        solidCells_.build(S.x);
     }
 
     // Fixed walls in fixed soil: their porosity is computed once.
