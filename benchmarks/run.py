@@ -8,6 +8,7 @@ Runs, on the built tree, with 1 and 2 OpenMP threads:
   - cost growth: time per step per particle for N = 1e4 ... 1e6 (2D);
   - peak resident memory per particle.
 --full also runs the reference dam break to t = 0.8 s (the reference code: 321 s).
+--accuracy instead runs the run-time-against-error study (accuracy.py).
 Writes docs/benchmarks/benchmarks.csv, docs/benchmarks/scaling.png and docs/benchmarks.md.
 """
 import csv
@@ -196,4 +197,9 @@ def report(rows):
 
 
 if __name__ == "__main__":
-    main("--full" in sys.argv[1:])
+    if "--accuracy" in sys.argv[1:]:
+        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+        import accuracy
+        accuracy.main()
+    else:
+        main("--full" in sys.argv[1:])
