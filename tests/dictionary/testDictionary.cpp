@@ -1,4 +1,5 @@
 // Tests for the OpenFOAM-style dictionary reader (sph::Dictionary).
+#include "../support/ErrorOf.hpp"
 #include "../support/ScratchDir.hpp"
 #include "sph/dictionary/Dictionary.hpp"
 #include "sph/dictionary/InputError.hpp"
@@ -22,16 +23,7 @@ namespace {
 
 using sph::testsupport::TempDir;
 
-// Runs `f`, which must throw InputError, and returns the error.
-InputError errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e;
-    }
-    FAIL("expected an InputError");
-    return InputError("unreachable");
-}
+using sph::testsupport::errorOf;
 
 const char* const controlDict = R"(/*--------------------------------*- C++ -*----------------------------------*\
   comment block

@@ -1,6 +1,7 @@
 // Tests for the function objects (probes, lineSample, surgeFront,
 // freeSurfaceHeight, particleCount) and the sphPostProcess utility, on a
 // hand-built hydrostatic block of liquid whose answers are known exactly.
+#include "../support/ErrorOf.hpp"
 #include "../support/ScratchDir.hpp"
 #include "sph/dictionary/Dictionary.hpp"
 #include "sph/dictionary/InputError.hpp"
@@ -88,15 +89,7 @@ DatFile readDat(const fs::path& path) {
     return f;
 }
 
-InputError errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e;
-    }
-    FAIL("expected an InputError");
-    return InputError("unreachable");
-}
+using sph::testsupport::errorOf;
 
 }  // namespace
 

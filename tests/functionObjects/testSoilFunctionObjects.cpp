@@ -1,5 +1,6 @@
 // Tests for the soil function objects waterContent and waterLevel on
 // hand-built lattices whose answers are exact (volumes, no kernel).
+#include "../support/ErrorOf.hpp"
 #include "../support/ScratchDir.hpp"
 #include "sph/dictionary/Dictionary.hpp"
 #include "sph/dictionary/InputError.hpp"
@@ -92,15 +93,7 @@ std::pair<std::vector<std::string>, std::vector<double>> readDat(const fs::path&
     return {header, row};
 }
 
-InputError errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e;
-    }
-    FAIL("expected an InputError");
-    return InputError("unreachable");
-}
+using sph::testsupport::errorOf;
 
 }  // namespace
 
