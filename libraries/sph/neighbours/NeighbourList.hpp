@@ -64,14 +64,6 @@ public:
         }
     }
 
-    std::uint32_t count(std::size_t i) const { return count_[i]; }
-    std::uint32_t neighbour(std::size_t i, std::uint32_t k) const { return j_[i * (cap_ + 1) + k]; }
-    // x_i - x_j including the periodic image the cell list found.
-    Vec<D> separation(const std::vector<Vec<D>>& x, std::size_t i, std::uint32_t k) const {
-        const std::size_t q = i * (cap_ + 1) + k;
-        return x[i] - x[j_[q]] - shift(image_[q]);
-    }
-
 private:
     // Images are -1, 0, +1 periods per axis (the support is shorter than the box
     // on periodic axes in every case the solvers accept), coded base 3.
