@@ -11,6 +11,7 @@ add_library(sphCore STATIC
     sph/liquid/LiquidProperties.cpp
     sph/solver/CaseRunner.cpp
     sph/solver/LiquidSolver.cpp
+    sph/soil/GreenAmpt.cpp
     sph/soil/SoilProperties.cpp
     sph/soil/SoilWaterSolver.cpp
     sph/solver/Schemes.cpp
