@@ -14,6 +14,7 @@ add_library(sphCore STATIC
     sph/soil/GreenAmpt.cpp
     sph/soil/SoilProperties.cpp
     sph/soil/SoilWaterSolver.cpp
+    sph/soil/UnsaturatedSoil.cpp
     sph/solver/Schemes.cpp
     sph/time/TimeControl.cpp
 )

@@ -7,12 +7,13 @@
 namespace sph {
 
 SoilProperties SoilProperties::read(const Dictionary& d) {
-    d.checkKeys({"model", "adaptiveSmoothing", "maxSmoothingRatio", "minPorosity"});
+    d.checkKeys({"model", "adaptiveSmoothing", "maxSmoothingRatio", "minPorosity", "permeability", "suction", "waterContent"});
     SoilProperties s;
     s.porosityCorrection = d.getWordOrDefault("model", {"improved", "previous"}, "improved") == "improved";
     s.adaptiveSmoothing = d.getOrDefault<bool>("adaptiveSmoothing", true);
     if (d.found("maxSmoothingRatio")) s.maxSmoothingRatio = d.getInRange("maxSmoothingRatio", 1, 10);
     if (d.found("minPorosity")) s.minPorosity = d.getInRange("minPorosity", 1e-4, 0.5);
+    s.unsaturated = UnsaturatedSoil::read(d);
     return s;
 }
 
@@ -20,7 +21,8 @@ std::string SoilProperties::summary() const {
     std::ostringstream o;
     o << "soil model " << (porosityCorrection ? "improved (porosity-corrected density, eq. 6)" : "previous (no eq. 6)")
       << ", seepage drag Darcy with bulk solid volume (eq. 8 compensation), exact implicit integration"
-      << ", smoothing length " << (adaptiveSmoothing ? "adaptive" : "fixed");
+      << ", smoothing length " << (adaptiveSmoothing ? "adaptive" : "fixed")
+      << "\n         " << unsaturated.summary();
     return o.str();
 }
 

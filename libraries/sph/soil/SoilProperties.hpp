@@ -1,6 +1,7 @@
 #pragma once
 // constant/soilProperties: which of the paper's modifications a case uses.
 #include "sph/core/Types.hpp"
+#include "sph/soil/UnsaturatedSoil.hpp"
 
 #include <string>
 
@@ -18,6 +19,7 @@ struct SoilProperties {
     bool adaptiveSmoothing = true;
     Real maxSmoothingRatio = 4;  // cap of h_i / (smoothingLength dp)
     Real minPorosity = 0.02;     // floor of the porosity field (guards rho/n)
+    UnsaturatedSoil unsaturated; // modifications 3 and 4 (off by default)
 
     static SoilProperties read(const Dictionary& d);
     std::string summary() const;
