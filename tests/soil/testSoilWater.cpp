@@ -62,6 +62,7 @@ SoilFieldAt probe(const Vec<2>& x, Real n, Real K, bool correction, bool withFlo
     w.h = {h};
     w.nEff = {0};
     w.porosity = {0};
+    w.wallOpen = {0};
     std::vector<Real> drag(1);
     soil::porosityAndDrag<2, WendlandC2<2>>(liq, w, solid, sc, c, wall, wallVolume, wc, h, 0.02, correction, drag);
     return {w.porosity[0], drag[0]};

@@ -7,6 +7,7 @@
 #include "sph/functionObjects/types/Probes.hpp"
 #include "sph/functionObjects/types/SurgeFront.hpp"
 #include "sph/functionObjects/types/WaterContent.hpp"
+#include "sph/functionObjects/types/WaterExtent.hpp"
 #include "sph/functionObjects/types/WaterLevel.hpp"
 
 namespace sph {
@@ -24,6 +25,7 @@ std::map<std::string, FunctionObjectConstructor<D>> table() {
     t[fo::ParticleCount<D>::typeName] = constructorOf<D, fo::ParticleCount<D>>();
     t[fo::WaterContent<D>::typeName] = constructorOf<D, fo::WaterContent<D>>();
     t[fo::WaterLevel<D>::typeName] = constructorOf<D, fo::WaterLevel<D>>();
+    t[fo::WaterExtent<D>::typeName] = constructorOf<D, fo::WaterExtent<D>>();
     return t;
 }
 

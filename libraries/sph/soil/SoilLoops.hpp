@@ -11,6 +11,7 @@
 #include "sph/particles/ParticleSet.hpp"
 #include "sph/solver/Schemes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -31,6 +32,10 @@ struct LiquidWork {
     std::vector<Real> h;        // smoothing length
     std::vector<Real> nEff;     // porosity used by modification 1 (1: previous model)
     std::vector<Real> porosity; // porosity field n = 1 - sum_S V_s W
+    std::vector<Real> wallOpen; // share of the support not covered by walls, max(0.25, 1 - sum_W V_w W)
+    // Partly saturated soil only (suction or phase permeability):
+    std::vector<Real> theta;    // volumetric water content sum_L (m/rho0) W / wallOpen
+    std::vector<Real> dryPull;  // S at Theta = 0, rho g h_c(n): the tension of the dry soil beyond a wetting front
 };
 
 // Fixed-solid data computed once: true and bulk volumes and g/K per particle.
@@ -70,13 +75,32 @@ void porosityAndDrag(const ParticleSet<D>& liq, LiquidWork<D>& w, const Particle
         wallCells.forNeighbours(liq.x[i], wall.x, K::supportFactor * hij, [&](std::uint32_t j, const Vec<D>&, Real r2) {
             cover += wallVolume[j] * K::W(std::sqrt(r2), hij);
         });
-        const Real open = std::max({Real(0.25), 1 - cover, bulk});
+        w.wallOpen[i] = std::max(Real(0.25), 1 - cover);
+        const Real open = std::max(w.wallOpen[i], bulk);
         phi /= open;
         gk /= open;
         const Real n = std::clamp(1 - phi, minPorosity, Real(1));
         w.porosity[i] = n;
         w.nEff[i] = correction ? n : Real(1);
         dragRate[i] = n * gk;
+    }
+}
+
+// Volumetric water content theta_i = sum_L (m_j/rho0) W_ij (MODEL.md §6), over the
+// part of the support that walls leave open (theta = n in saturated soil next to a wall too).
+template <int D, class K>
+void waterContent(const ParticleSet<D>& liq, LiquidWork<D>& w, const CellList<D>& liqCells, Real hMax, Real rho0) {
+    const long N = static_cast<long>(liq.size());
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < N; ++i) {
+        const Real hi = w.h[i];
+        Real sum = 0;
+        liqCells.forNeighbours(liq.x[i], liq.x, K::supportFactor * Real(0.5) * (hi + hMax), [&](std::uint32_t j, const Vec<D>&, Real r2) {
+            const Real hij = Real(0.5) * (hi + w.h[j]);
+            if (r2 >= K::supportFactor * K::supportFactor * hij * hij) return;
+            sum += liq.m[j] * K::W(std::sqrt(r2), hij);
+        });
+        w.theta[i] = sum / (rho0 * w.wallOpen[i]);
     }
 }
 
@@ -169,10 +193,18 @@ struct SoilMomentumParams {
 // bulk densities (mixture theory: -(1/rho0) grad p per unit liquid mass, §4),
 // Morris viscosity, optional Monaghan viscosity, gravity. The drag is applied
 // exactly by the integrator.
-template <int D, class K, PressureForm Form, Viscosity Visc>
+// With suction (Pull), the volume form's free-surface condition p = 0 becomes
+// p = -o_i, o_i = dryPull_i: missing neighbours are dry soil, whose water is at
+// tension rho g h_c, so a wetting front feels the Green-Ampt suction head
+// (docs/theory.md). Pairs use P = max(p + o_i, 0): in full support the shift
+// o_i multiplies sum V_j grad W and vanishes; the floor says that water in the
+// soil is never in more tension than the dry soil's suction (beyond it air
+// enters the pores), which keeps liquid particles from attracting (clumping).
+template <int D, class K, PressureForm Form, Viscosity Visc, bool Pull = false>
 void soilAcceleration(ParticleSet<D>& liq, const LiquidWork<D>& w, const CellList<D>& liqCells, Real hMax,
                       const ParticleSet<D>& wall, const std::vector<Real>& wallVolume, const CellList<D>& wallCells,
                       Real hWall, const SoilMomentumParams<D>& prm) {
+    static_assert(!Pull || Form == PressureForm::volume, "the dry-soil pull is a boundary condition of the volume form");
     constexpr bool laminar = Visc != Viscosity::artificial;
     constexpr bool artificial = Visc != Viscosity::laminar;
     const Real twoMu = 2 * prm.mu;
@@ -180,7 +212,10 @@ void soilAcceleration(ParticleSet<D>& liq, const LiquidWork<D>& w, const CellLis
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < N; ++i) {
         const Vec<D> xi = liq.x[i], vi = liq.v[i];
-        const Real hi = w.h[i], rhoi = liq.rho[i], pi = liq.p[i];
+        const Real hi = w.h[i], rhoi = liq.rho[i];
+        Real pi = liq.p[i];
+        const Real oi = Pull ? w.dryPull[i] : Real(0);
+        if constexpr (Pull) pi = std::max(pi + oi, Real(0));
         Vec<D> pres = Vec<D>::Zero(), visc = Vec<D>::Zero();
         auto pair = [&](Real mj, Real pj, Real rhoj, const Vec<D>& vj, const Vec<D>& xij, Real r2, Real hij) {
             const Real F = K::F(std::sqrt(r2), hij);
@@ -188,6 +223,8 @@ void soilAcceleration(ParticleSet<D>& liq, const LiquidWork<D>& w, const CellLis
                 pres -= (mj * (pi / (rhoi * rhoi) + pj / (rhoj * rhoj)) * F) * xij;
             else if constexpr (Form == PressureForm::difference)
                 pres -= (mj * (pj - pi) / (rhoi * rhoj) * F) * xij;
+            else if constexpr (Pull)
+                pres -= (mj * (pi + std::max(pj + oi, Real(0))) / (rhoi * rhoj) * F) * xij;
             else
                 pres -= (mj * (pi + pj) / (rhoi * rhoj) * F) * xij;
             const Real eta2 = Real(0.01) * hij * hij;

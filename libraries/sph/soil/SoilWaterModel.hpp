@@ -8,6 +8,7 @@
 #include "sph/soil/SoilProperties.hpp"
 #include "sph/solver/StepModel.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -46,6 +47,10 @@ public:
         auto& L = p.liquid;
         if (!L.hasField("dragRate")) L.addField("dragRate");
         if (!L.hasField("porosity")) L.addField("porosity", 1);
+        if (unsaturated()) {
+            if (!L.hasField("waterContent")) L.addField("waterContent");
+            if (!L.hasField("suction")) L.addField("suction");
+        }
         resizeWork(L.size());
         neighbourhood(p, 0, false);
         if (freshStart) {
@@ -173,6 +178,34 @@ private:
         w_.h.resize(n);
         w_.nEff.resize(n);
         w_.porosity.resize(n);
+        w_.wallOpen.resize(n);
+        if (!unsaturated()) return;
+        w_.theta.resize(n);
+        w_.dryPull.resize(n);
+        suction_.resize(n);
+    }
+
+    bool unsaturated() const { return sp_.unsaturated.active(); }
+    bool suctionOn() const { return sp_.unsaturated.suction.type != Suction::Type::none; }
+
+    // Modifications 3 and 4 at the current positions: Theta from the water
+    // content, the drag rate divided by k_r(Theta), the suction S(n, Theta).
+    void partialSaturation(Particles<D>& p) {
+        auto& L = p.liquid;
+        soil::waterContent<D, K>(L, w_, liqCells_, hMax_, lp_.eos.rho0);
+        const auto& u = sp_.unsaturated;
+        const Real rho0 = lp_.eos.rho0, g = g_.norm();
+        auto& beta = L.field("dragRate");
+        const long N = static_cast<long>(L.size());
+#pragma omp parallel for schedule(static)
+        for (long i = 0; i < N; ++i) {
+            const Real Theta = u.retention.normalised(w_.theta[i]);
+            beta[i] /= u.permeability.relative(Theta);
+            suction_[i] = u.suction.suction(rho0, g, w_.porosity[i], Theta);
+            w_.dryPull[i] = u.suction.suction(rho0, g, w_.porosity[i], 0);
+        }
+        L.field("waterContent") = w_.theta;
+        L.field("suction") = suction_;
     }
 
     // Smoothing lengths, cells, porosity and drag rate at the current positions.
@@ -206,14 +239,40 @@ private:
         soil::porosityAndDrag<D, K>(L, w_, p.solid, solidCells_, sc_, p.wall, wallVolume_, wallCells_, h0_,
                                     sp_.minPorosity, sp_.porosityCorrection, L.field("dragRate"));
         L.field("porosity") = w_.porosity;
+        if (unsaturated()) partialSaturation(p);
     }
 
     void pressures(Particles<D>& p) {
         auto& L = p.liquid;
         const long N = static_cast<long>(L.size());
+        if (!unsaturated()) {
 #pragma omp parallel for schedule(static)
-        for (long i = 0; i < N; ++i) L.p[i] = lp_.eos.pressure(L.rho[i] / w_.nEff[i]);
+            for (long i = 0; i < N; ++i) L.p[i] = lp_.eos.pressure(L.rho[i] / w_.nEff[i]);
+            return;
+        }
+        // Partly saturated soil (docs/theory.md, "EOS pressure and suction"):
+        // - in the soil the EOS reads the intrinsic density from the water content,
+        //   rho0 theta/nEff: the continuity density, with its diffusion, does not
+        //   follow liquid spreading slowly into dry pores (theta 0.33 behind a front
+        //   at n = 0.485 when it was used);
+        // - where theta < thetaS the pores are partly empty: the water there carries
+        //   no EOS tension (no clumping at a front), only the suction;
+        // - the liquid's pressure is then p_EOS - S.
+        const Real rho0 = lp_.eos.rho0, thetaS = sp_.unsaturated.retention.thetaS;
+#pragma omp parallel for schedule(static)
+        for (long i = 0; i < N; ++i) {
+            Real pe;
+            if (w_.porosity[i] < soilPorosityLimit) {
+                pe = lp_.eos.pressure(rho0 * w_.theta[i] / w_.nEff[i]);
+                if (w_.theta[i] < thetaS) pe = std::max(pe, Real(0));
+            } else {
+                pe = lp_.eos.pressure(L.rho[i] / w_.nEff[i]);
+            }
+            L.p[i] = pe - suction_[i];
+        }
     }
+    // Porosity below which a liquid particle is in the soil (above: free liquid).
+    static constexpr Real soilPorosityLimit = 0.95;
 
     void wallState(Particles<D>& p) {
         soil::soilWallState<D, K>(p.wall, wallNEff_, p.liquid, w_, liqCells_, hMax_, h0_, lp_.eos, g_);
@@ -228,20 +287,24 @@ private:
         }
     }
 
-    template <soil::PressureForm F>
+    template <soil::PressureForm F, bool Pull>
     void forcesWith(Particles<D>& p) {
         auto& L = p.liquid;
         switch (s_.viscosity) {
-            case Viscosity::laminar: soil::soilAcceleration<D, K, F, Viscosity::laminar>(L, w_, liqCells_, hMax_, p.wall, wallVolume_, wallCells_, h0_, mom_); break;
-            case Viscosity::artificial: soil::soilAcceleration<D, K, F, Viscosity::artificial>(L, w_, liqCells_, hMax_, p.wall, wallVolume_, wallCells_, h0_, mom_); break;
-            case Viscosity::laminarArtificial: soil::soilAcceleration<D, K, F, Viscosity::laminarArtificial>(L, w_, liqCells_, hMax_, p.wall, wallVolume_, wallCells_, h0_, mom_); break;
+            case Viscosity::laminar: soil::soilAcceleration<D, K, F, Viscosity::laminar, Pull>(L, w_, liqCells_, hMax_, p.wall, wallVolume_, wallCells_, h0_, mom_); break;
+            case Viscosity::artificial: soil::soilAcceleration<D, K, F, Viscosity::artificial, Pull>(L, w_, liqCells_, hMax_, p.wall, wallVolume_, wallCells_, h0_, mom_); break;
+            case Viscosity::laminarArtificial: soil::soilAcceleration<D, K, F, Viscosity::laminarArtificial, Pull>(L, w_, liqCells_, hMax_, p.wall, wallVolume_, wallCells_, h0_, mom_); break;
         }
     }
+    // One dispatch per loop: form and suction are template arguments of the pair loop.
     void forces(Particles<D>& p) {
         switch (form_) {
-            case soil::PressureForm::symmetric: forcesWith<soil::PressureForm::symmetric>(p); break;
-            case soil::PressureForm::difference: forcesWith<soil::PressureForm::difference>(p); break;
-            case soil::PressureForm::volume: forcesWith<soil::PressureForm::volume>(p); break;
+            case soil::PressureForm::symmetric: forcesWith<soil::PressureForm::symmetric, false>(p); break;
+            case soil::PressureForm::difference: forcesWith<soil::PressureForm::difference, false>(p); break;
+            case soil::PressureForm::volume:
+                if (suctionOn()) forcesWith<soil::PressureForm::volume, true>(p);
+                else forcesWith<soil::PressureForm::volume, false>(p);
+                break;
         }
     }
 
@@ -258,6 +321,7 @@ private:
     soil::SolidConstants sc_;
     soil::LiquidWork<D> w_;
     std::vector<Real> wallVolume_, wallNEff_;
+    std::vector<Real> suction_;  // S per liquid particle (partly saturated soil only)
     soil::SoilDensityParams<D> dens_;
     soil::SoilMomentumParams<D> mom_;
 };

@@ -40,6 +40,9 @@ std::unique_ptr<StepModel<D>> makeSoilWaterModel(const std::string& caseDir, Rea
                          "comes from the continuity equation; use densityMethod continuity", caseDir + "/system/sphSchemes", 0);
     const SoilProperties sp = std::filesystem::exists(spFile) ? SoilProperties::read(Dictionary::fromFile(spFile)) : SoilProperties{};
     if (!g.norm()) throw InputError("the seepage drag n g/K needs gravity: constant/g is zero", caseDir + "/constant/g", 0);
+    if (sp.unsaturated.suction.type != Suction::Type::none && s.pressureGradient != "default" && s.pressureGradient != "volume")
+        throw InputError("suction needs pressureGradient volume (the dry-soil tension is its boundary condition at a wetting front); "
+                         "this case has pressureGradient " + s.pressureGradient, caseDir + "/system/sphSchemes", 0);
     // Default with soil: the volume form (see SoilLoops.hpp).
     const auto form = s.pressureGradient == "symmetric" ? soil::PressureForm::symmetric
                       : s.pressureGradient == "difference" ? soil::PressureForm::difference : soil::PressureForm::volume;

@@ -1,0 +1,182 @@
+// Partly saturated soil (MODEL.md §5-§6, issue 4): the laws of phase
+// permeability and suction, their input errors, and a short absorption run
+// into dry sand (the front advances; suction speeds it, phase permeability slows it).
+#include "../solver/CaseFixture.hpp"
+#include "../support/ErrorOf.hpp"
+
+#include "sph/dictionary/Dictionary.hpp"
+#include "sph/dictionary/InputError.hpp"
+#include "sph/soil/UnsaturatedSoil.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace sph;
+using namespace sph::test;
+using Catch::Matchers::Contains;
+
+namespace {
+
+UnsaturatedSoil paperSand() {  // MODEL.md §10
+    UnsaturatedSoil u;
+    u.retention = {0.045, 0.430};
+    u.permeability.type = PhasePermeability::Type::vanGenuchtenMualem;
+    u.suction.type = Suction::Type::Hazen;
+    return u;
+}
+
+}  // namespace
+
+TEST_CASE("normalised water content is clamped to [0, 1]", "[soil][unsaturated]") {
+    const WaterRetention r{0.045, 0.430};
+    CHECK(r.normalised(0.0) == 0);
+    CHECK(r.normalised(0.045) == 0);
+    CHECK(r.normalised(0.2375) == Approx(0.5).epsilon(1e-12));
+    CHECK(r.normalised(0.430) == Approx(1));
+    CHECK(r.normalised(0.485) == 1);  // saturated soil packs to n > thetaS
+    CHECK(r.normalised(1.2) == 1);
+}
+
+TEST_CASE("van Genuchten-Mualem phase permeability", "[soil][unsaturated]") {
+    const PhasePermeability k = paperSand().permeability;
+    CHECK(k.relative(1) == Approx(1).epsilon(1e-12));
+    // Theta = 0.5: m = 1 - 1/2.68 = 0.626866; 0.5^(1/m) = 0.330968;
+    // (1 - 0.330968)^m = 0.777282; 0.5^0.5 (1 - 0.777282)^2 = 0.0350747.
+    CHECK(k.relative(0.5) == Approx(0.0350747).epsilon(1e-5));
+    // Small Theta: k_r -> m^2 Theta^(xi + 2/m).
+    const Real m = 1 - 1 / 2.68, T = 0.01;
+    CHECK(k.relative(T) == Approx(m * m * std::pow(T, 0.5 + 2 / m)).epsilon(1e-3));
+    // Monotone, and floored (the drag rate stays finite as Theta -> 0).
+    Real last = 0;
+    for (Real T2 = 0.01; T2 <= 1; T2 += 0.01) {
+        CHECK(k.relative(T2) > last);
+        last = k.relative(T2);
+    }
+    CHECK(k.relative(0) == k.minRelative);
+    CHECK(std::isfinite(1 / k.relative(0)));
+    PhasePermeability absolute;
+    CHECK(absolute.relative(0) == 1);
+    CHECK(absolute.relative(0.3) == 1);
+}
+
+TEST_CASE("Hazen suction", "[soil][unsaturated]") {
+    const Suction s = paperSand().suction;
+    // MODEL.md §6: h_c = (C/D10)(1 - n)/n = 0.415 m at n = 0.485.
+    CHECK(s.capillaryHeight(0.485) == Approx(0.415).epsilon(1e-3));
+    CHECK(s.capillaryHeight(1) == 0);  // free liquid
+    CHECK(s.suction(1000, 9.81, 0.485, 0) == Approx(1000 * 9.81 * 0.414788).epsilon(1e-5));
+    CHECK(s.suction(1000, 9.81, 0.485, 1) == 0);
+    CHECK(s.suction(1000, 9.81, 0.485, 0.25) == Approx(0.75 * s.suction(1000, 9.81, 0.485, 0)));
+    Suction none;
+    CHECK(none.suction(1000, 9.81, 0.485, 0) == 0);
+}
+
+TEST_CASE("unsaturated soil input errors name the line and the choices", "[soil][unsaturated][input]") {
+    auto read = [](const std::string& text) { return UnsaturatedSoil::read(Dictionary::fromString(text, "constant/soilProperties")); };
+    SECTION("suction needs the water content parameters") {
+        const InputError e = testsupport::errorOf([&] { read("model improved;\nsuction { type Hazen; C 1.5e-5; D10 3.84e-5; }\n"); });
+        CHECK(e.line() == 2);
+        CHECK_THAT(e.what(), Contains("waterContent"));
+    }
+    SECTION("an unknown permeability model lists the valid ones") {
+        const InputError e = testsupport::errorOf([&] { read("waterContent { thetaR 0.045; thetaS 0.43; }\npermeability { type brooksCorey; }\n"); });
+        CHECK(e.line() == 2);
+        CHECK_THAT(e.what(), Contains("absolute") && Contains("vanGenuchtenMualem"));
+    }
+    SECTION("thetaS must exceed thetaR") {
+        const InputError e = testsupport::errorOf([&] { read("waterContent { thetaR 0.3; thetaS 0.2; }\n"); });
+        CHECK(e.line() == 1);
+    }
+    SECTION("a misspelt coefficient is caught even when the model is off") {
+        const InputError e = testsupport::errorOf([&] { read("waterContent { thetaR 0.045; thetaS 0.43; }\nsuction { type none; D1O 3.84e-5; }\n"); });
+        CHECK_THAT(e.what(), Contains("D1O"));
+    }
+    SECTION("the paper's parameters read back") {
+        const UnsaturatedSoil u = read("waterContent { thetaR 0.045; thetaS 0.43; }\npermeability { type vanGenuchtenMualem; psi 2.68; xi 0.5; }\n"
+                                       "suction { type Hazen; C 1.5e-5; D10 3.84e-5; }\n");
+        CHECK(u.active());
+        CHECK(u.permeability.psi == 2.68);
+        CHECK(u.suction.D10 == 3.84e-5);
+    }
+}
+
+namespace {
+
+struct AbsorptionResult {
+    int exitCode = -1;
+    Real frontDepth = 0;   // soil surface - lowest liquid edge
+    Real minSpacing = 1e9; // closest pair of liquid particles / dp
+    bool finite = true;
+    std::string log;
+};
+
+// 40 mm of dry sand (n 0.485, K 5.5e-5 m/s) under 30 mm of water, periodic slice
+// 10 particles wide at dp 2 mm, run for `endTime`.
+AbsorptionResult absorption(const std::string& permeability, const std::string& suction, Real endTime) {
+    TempDir c("absorption");
+    const Real dp = 0.002, W = 0.02, Hs = 0.04;
+    c.write("system/fillDict", header("fillDict") + "dimension 2;\ndp 0.002;\nregions\n{\n"
+            "floor { shape box; min (0 -0.006); max (0.02 0); phase wall; mode fill; }\n"
+            "sand { shape box; min (0 0); max (0.02 0.04); phase solid; mode fill; porosity 0.485; soilDensity 2560; hydraulicConductivity 5.5e-5; }\n"
+            "water { shape box; min (0 0.04); max (0.02 0.07); phase liquid; mode fill; hydrostatic yes; }\n}\n");
+    ControlDict cd;
+    cd.endTime = endTime;
+    cd.writeInterval = endTime;
+    cd.deltaT = 1e-5;
+    cd.logInterval = 100000;
+    std::string text = cd.text();
+    text.replace(text.find("liquidSph"), 9, "soilWaterSph");
+    c.write("system/controlDict", text);
+    c.write("system/sphSchemes", header("sphSchemes") + "kernel WendlandC2;\ndensityDiffusion { type Fourtakas; delta 0.1; }\n"
+                                 "viscosity { type laminarArtificial; alpha 0.02; }\npressureGradient volume;\n");
+    c.write("constant/liquidProperties", liquidProperties(1000, 1e-3, 10));
+    c.write("constant/g", gravity(0, -9.81));
+    c.write("constant/domain", header("domain") + "min (0 -0.006);\nmax (0.02 0.1);\nperiodic (x);\n");
+    c.write("constant/soilProperties", header("soilProperties") + "model improved;\nwaterContent { thetaR 0.045; thetaS 0.43; }\n"
+            "permeability { type " + permeability + "; psi 2.68; xi 0.5; }\nsuction { type " + suction + "; C 1.5e-5; D10 3.84e-5; }\n");
+    AbsorptionResult r;
+    const std::string cmd = "cd '" + c.str() + "' && env " + defaultThreads() + " '" SPH_BIN_DIR "/sphFill' > log.fill 2>&1 && env " +
+                            defaultThreads() + " '" SPH_BIN_DIR "/soilWaterSph' > log 2>&1";
+    const int status = std::system(cmd.c_str());
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.log = fs::exists(c / "log") ? c.read("log") : c.read("log.fill");
+    if (r.exitCode != 0) return r;
+    Particles<2> p;
+    std::ostringstream t;
+    t << endTime;
+    readTimeFolder<2>((c / t.str()).string(), p);
+    Real lowest = 1;
+    const auto& L = p.liquid;
+    for (std::size_t i = 0; i < L.size(); ++i) {
+        r.finite = r.finite && L.x[i].allFinite() && std::isfinite(L.p[i]);
+        lowest = std::min(lowest, L.x[i][1] - 0.5 * std::sqrt(L.m[i] / L.rho[i]));
+        for (std::size_t j = i + 1; j < L.size(); ++j) {
+            Real dx = std::abs(L.x[i][0] - L.x[j][0]);
+            dx = std::min(dx, W - dx);
+            r.minSpacing = std::min(r.minSpacing, std::hypot(dx, L.x[i][1] - L.x[j][1]) / dp);
+        }
+    }
+    r.frontDepth = Hs - lowest;
+    return r;
+}
+
+}  // namespace
+
+TEST_CASE("water absorption into dry sand: the front advances, suction speeds it, phase permeability slows it (C5, C6)",
+          "[soil][unsaturated][physics]") {
+    // Green-Ampt at t = 1.5 s: 3.3 mm without suction, 12.4 mm with it (dTheta = n, 30 mm pond).
+    const Real endTime = 1.5;
+    const auto none = absorption("absolute", "none", endTime);
+    const auto hazen = absorption("absolute", "Hazen", endTime);
+    const auto phase = absorption("vanGenuchtenMualem", "Hazen", endTime);
+    for (const auto* r : {&none, &hazen, &phase}) {
+        INFO(r->log.substr(r->log.size() > 2000 ? r->log.size() - 2000 : 0));
+        REQUIRE(r->exitCode == 0);
+        CHECK(r->finite);
+        CHECK(r->minSpacing > 0.4);  // no clumping
+    }
+    INFO("front depth [mm]: none " << 1e3 * none.frontDepth << ", suction " << 1e3 * hazen.frontDepth << ", phase + suction "
+                                   << 1e3 * phase.frontDepth);
+    CHECK(none.frontDepth > 0.5 * 0.002);
+    CHECK(hazen.frontDepth > 1.5 * none.frontDepth);
+    CHECK(phase.frontDepth < 0.9 * hazen.frontDepth);
+}
