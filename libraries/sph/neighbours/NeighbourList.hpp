@@ -19,6 +19,12 @@ class NeighbourList {
 public:
     // Neighbours j != i of every particle of `x` within r, from `cells` built on x.
     void build(const std::vector<Vec<D>>& x, const CellList<D>& cells, Real r) {
+        build(x, cells, [r](std::size_t) { return r; });
+    }
+
+    // The same with a radius per particle, radiusOf(i) (per-particle smoothing lengths).
+    template <class RadiusOf>
+    void build(const std::vector<Vec<D>>& x, const CellList<D>& cells, RadiusOf&& radiusOf) {
         const Box<D>& box = cells.box();
         periodic_ = false;
         for (int d = 0; d < D; ++d) {
@@ -35,7 +41,7 @@ public:
             for (long i = 0; i < long(N); ++i) {
                 std::uint32_t c = 0;
                 const std::size_t base = std::size_t(i) * (cap_ + 1);
-                const Real r2max = r * r;
+                const Real r = radiusOf(std::size_t(i)), r2max = r * r;
                 // Branch-free append: every candidate is written, the count
                 // advances only for a neighbour (the slot past the end is spare).
                 cells.forCandidates(x[i], x, r, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {

@@ -8,6 +8,7 @@
 // rho/nEff the intrinsic density that enters the EOS.
 #include "sph/liquid/TaitEOS.hpp"
 #include "sph/neighbours/CellList.hpp"
+#include "sph/neighbours/NeighbourList.hpp"
 #include "sph/particles/ParticleSet.hpp"
 #include "sph/solver/Schemes.hpp"
 
@@ -89,13 +90,13 @@ void porosityAndDrag(const ParticleSet<D>& liq, LiquidWork<D>& w, const Particle
 // Volumetric water content theta_i = sum_L (m_j/rho0) W_ij (MODEL.md §6), over the
 // part of the support that walls leave open (theta = n in saturated soil next to a wall too).
 template <int D, class K>
-void waterContent(const ParticleSet<D>& liq, LiquidWork<D>& w, const CellList<D>& liqCells, Real hMax, Real rho0) {
+void waterContent(const ParticleSet<D>& liq, LiquidWork<D>& w, const NeighbourList<D>& liqList, Real rho0) {
     const long N = static_cast<long>(liq.size());
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < N; ++i) {
         const Real hi = w.h[i];
-        Real sum = 0;
-        liqCells.forNeighbours(liq.x[i], liq.x, K::supportFactor * Real(0.5) * (hi + hMax), [&](std::uint32_t j, const Vec<D>&, Real r2) {
+        Real sum = liq.m[i] * K::W(0, hi);
+        liqList.forEach(i, liq.x, [&](std::uint32_t j, const Vec<D>&, Real r2) {
             const Real hij = Real(0.5) * (hi + w.h[j]);
             if (r2 >= K::supportFactor * K::supportFactor * hij * hij) return;
             sum += liq.m[j] * K::W(std::sqrt(r2), hij);
@@ -116,7 +117,7 @@ struct SoilDensityParams {
 // intrinsic density rho/nEff (diffusing the bulk density would smear the jump
 // of n at the soil surface). Fourtakas hydrostatic correction when Diff says so.
 template <int D, class K, DensityDiffusion Diff>
-void soilContinuity(ParticleSet<D>& liq, const LiquidWork<D>& w, const CellList<D>& liqCells, Real hMax,
+void soilContinuity(ParticleSet<D>& liq, const LiquidWork<D>& w, const NeighbourList<D>& liqList,
                     const ParticleSet<D>& wall, const std::vector<Real>& wallVolume, const CellList<D>& wallCells,
                     Real hWall, const SoilDensityParams<D>& prm) {
     const Real hydro = prm.rho0 / (prm.c0 * prm.c0);
@@ -126,8 +127,7 @@ void soilContinuity(ParticleSet<D>& liq, const LiquidWork<D>& w, const CellList<
         const Vec<D> xi = liq.x[i], vi = liq.v[i];
         const Real hi = w.h[i], rhoi = liq.rho[i], ri = rhoi / w.nEff[i];
         Real div = 0, diff = 0;
-        liqCells.forNeighbours(xi, liq.x, K::supportFactor * Real(0.5) * (hi + hMax), [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
-            if (j == std::uint32_t(i)) return;
+        liqList.forEach(i, liq.x, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
             const Real hij = Real(0.5) * (hi + w.h[j]);
             if (r2 >= K::supportFactor * K::supportFactor * hij * hij) return;
             const Real F = K::F(std::sqrt(r2), hij);
@@ -201,7 +201,7 @@ struct SoilMomentumParams {
 // soil is never in more tension than the dry soil's suction (beyond it air
 // enters the pores), which keeps liquid particles from attracting (clumping).
 template <int D, class K, PressureForm Form, Viscosity Visc, bool Pull = false>
-void soilAcceleration(ParticleSet<D>& liq, const LiquidWork<D>& w, const CellList<D>& liqCells, Real hMax,
+void soilAcceleration(ParticleSet<D>& liq, const LiquidWork<D>& w, const NeighbourList<D>& liqList,
                       const ParticleSet<D>& wall, const std::vector<Real>& wallVolume, const CellList<D>& wallCells,
                       Real hWall, const SoilMomentumParams<D>& prm) {
     static_assert(!Pull || Form == PressureForm::volume, "the dry-soil pull is a boundary condition of the volume form");
@@ -235,8 +235,7 @@ void soilAcceleration(ParticleSet<D>& liq, const LiquidWork<D>& w, const CellLis
                 if (vx < 0) visc += (mj * prm.alpha * hij * prm.c0 * vx / (r2 + eta2) / (Real(0.5) * (rhoi + rhoj)) * F) * xij;
             }
         };
-        liqCells.forNeighbours(xi, liq.x, K::supportFactor * Real(0.5) * (hi + hMax), [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
-            if (j == std::uint32_t(i)) return;
+        liqList.forEach(i, liq.x, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
             const Real hij = Real(0.5) * (hi + w.h[j]);
             if (r2 >= K::supportFactor * K::supportFactor * hij * hij) return;
             pair(liq.m[j], liq.p[j], liq.rho[j], liq.v[j], xij, r2, hij);

@@ -192,7 +192,7 @@ private:
     // content, the drag rate divided by k_r(Theta), the suction S(n, Theta).
     void partialSaturation(Particles<D>& p) {
         auto& L = p.liquid;
-        soil::waterContent<D, K>(L, w_, liqCells_, hMax_, lp_.eos.rho0);
+        soil::waterContent<D, K>(L, w_, liqList_, lp_.eos.rho0);
         const auto& u = sp_.unsaturated;
         const Real rho0 = lp_.eos.rho0, g = g_.norm();
         auto& beta = L.field("dragRate");
@@ -234,6 +234,12 @@ private:
             for (std::size_t k = 0; k < order.size(); ++k) g[k] = w_.h[order[k]];
             w_.h.swap(g);
             liqCells_.build(L.x);
+        }
+        {
+            // One list per step for the liquid-liquid loops (water content,
+            // continuity, forces); each pair still checks its own (h_i + h_j)/2.
+            const Real hm = hMax_;
+            liqList_.build(L.x, liqCells_, [&](std::size_t i) { return K::supportFactor * Real(0.5) * (w_.h[i] + hm); });
         }
         typename Timers::Scope ts(this->timers_, "porosity and drag");
         soil::porosityAndDrag<D, K>(L, w_, p.solid, solidCells_, sc_, p.wall, wallVolume_, wallCells_, h0_,
@@ -281,9 +287,9 @@ private:
     void continuity(Particles<D>& p) {
         auto& L = p.liquid;
         switch (s_.diffusion) {
-            case DensityDiffusion::none: soil::soilContinuity<D, K, DensityDiffusion::none>(L, w_, liqCells_, hMax_, p.wall, wallVolume_, wallCells_, h0_, dens_); break;
-            case DensityDiffusion::Molteni: soil::soilContinuity<D, K, DensityDiffusion::Molteni>(L, w_, liqCells_, hMax_, p.wall, wallVolume_, wallCells_, h0_, dens_); break;
-            case DensityDiffusion::Fourtakas: soil::soilContinuity<D, K, DensityDiffusion::Fourtakas>(L, w_, liqCells_, hMax_, p.wall, wallVolume_, wallCells_, h0_, dens_); break;
+            case DensityDiffusion::none: soil::soilContinuity<D, K, DensityDiffusion::none>(L, w_, liqList_, p.wall, wallVolume_, wallCells_, h0_, dens_); break;
+            case DensityDiffusion::Molteni: soil::soilContinuity<D, K, DensityDiffusion::Molteni>(L, w_, liqList_, p.wall, wallVolume_, wallCells_, h0_, dens_); break;
+            case DensityDiffusion::Fourtakas: soil::soilContinuity<D, K, DensityDiffusion::Fourtakas>(L, w_, liqList_, p.wall, wallVolume_, wallCells_, h0_, dens_); break;
         }
     }
 
@@ -291,9 +297,9 @@ private:
     void forcesWith(Particles<D>& p) {
         auto& L = p.liquid;
         switch (s_.viscosity) {
-            case Viscosity::laminar: soil::soilAcceleration<D, K, F, Viscosity::laminar, Pull>(L, w_, liqCells_, hMax_, p.wall, wallVolume_, wallCells_, h0_, mom_); break;
-            case Viscosity::artificial: soil::soilAcceleration<D, K, F, Viscosity::artificial, Pull>(L, w_, liqCells_, hMax_, p.wall, wallVolume_, wallCells_, h0_, mom_); break;
-            case Viscosity::laminarArtificial: soil::soilAcceleration<D, K, F, Viscosity::laminarArtificial, Pull>(L, w_, liqCells_, hMax_, p.wall, wallVolume_, wallCells_, h0_, mom_); break;
+            case Viscosity::laminar: soil::soilAcceleration<D, K, F, Viscosity::laminar, Pull>(L, w_, liqList_, p.wall, wallVolume_, wallCells_, h0_, mom_); break;
+            case Viscosity::artificial: soil::soilAcceleration<D, K, F, Viscosity::artificial, Pull>(L, w_, liqList_, p.wall, wallVolume_, wallCells_, h0_, mom_); break;
+            case Viscosity::laminarArtificial: soil::soilAcceleration<D, K, F, Viscosity::laminarArtificial, Pull>(L, w_, liqList_, p.wall, wallVolume_, wallCells_, h0_, mom_); break;
         }
     }
     // One dispatch per loop: form and suction are template arguments of the pair loop.
@@ -318,6 +324,7 @@ private:
     Real maxCo_ = 0.25;
     Real hMax_ = 0;
     CellList<D> liqCells_, wallCells_, solidCells_;
+    NeighbourList<D> liqList_;
     soil::SolidConstants sc_;
     soil::LiquidWork<D> w_;
     std::vector<Real> wallVolume_, wallNEff_;
