@@ -158,6 +158,23 @@ TEST_CASE("waterLevel of a block of height H on base 0 is H, and drains by volum
     CHECK(std::abs(level.level(context(p)) - (H - dp * dp / 0.1)) < 1e-12);
 }
 
+TEST_CASE("waterLevel falls continuously as a row sinks through the box's lower face", "[functionObjects][soil]") {
+    TempDir dir;
+    const int nx = 10, ny = 20;
+    Particles<2> p = saturated(1.0, nx, ny, false);
+    for (auto& x : p.liquid.x) x[1] += 0.5;  // the column stands on y = 0.5
+    auto fos = make<2>("tube { type waterLevel; min (0 0.5); max (0.1 1); }", dir.root);
+    const auto& level = dynamic_cast<const fo::WaterLevel<2>&>(*fos[0]);
+    const Real H = ny * dp;
+    // Sinking the whole column by s lowers the level by s while the bottom row
+    // crosses the face (not by dp at once).
+    CHECK(std::abs(level.level(context(p)) - (0.5 + H)) < 1e-12);
+    for (int k = 1; k <= 10; ++k) {
+        for (auto& x : p.liquid.x) x[1] -= 0.1 * dp;
+        CHECK(std::abs(level.level(context(p)) - (0.5 + H - k * 0.1 * dp)) < 1e-12);
+    }
+}
+
 TEST_CASE("waterLevel in 3D, up from gravity", "[functionObjects][soil]") {
     TempDir dir;
     Particles<3> p;

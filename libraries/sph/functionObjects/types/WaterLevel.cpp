@@ -2,6 +2,8 @@
 
 #include "sph/functionObjects/types/DatFormat.hpp"
 
+#include <algorithm>
+
 namespace sph::fo {
 
 namespace {
@@ -29,8 +31,23 @@ int WaterLevel<D>::upAxis(const SampleContext<D>& ctx) const {
 
 template <int D>
 Real WaterLevel<D>::level(const SampleContext<D>& ctx) const {
+    // Each particle counts with the share of its slab [x - dp/2, x + dp/2] along
+    // `up` that lies in the box: a row of free water sinking through the box's
+    // lower face (the top of a soil sample) lowers the level continuously, not
+    // in one dp step, so short JIS windows are meaningful.
     const int up = upAxis(ctx);
-    return box_.lo[up] + liquidVolumeIn<D>(box_, ctx.particles.liquid, ctx.rho0) / box_.crossSection(up);
+    const auto& L = ctx.particles.liquid;
+    const Real half = Real(0.5) * ctx.dp;
+    Real v = 0;
+    for (std::size_t j = 0; j < L.size(); ++j) {
+        Vec<D> x = L.x[j];
+        const Real y = x[up];
+        x[up] = Real(0.5) * (box_.lo[up] + box_.hi[up]);  // the other axes decide inside or not
+        if (!box_.contains(x)) continue;
+        const Real share = (std::min(y + half, box_.hi[up]) - std::max(y - half, box_.lo[up])) / ctx.dp;
+        if (share > 0) v += std::min(share, Real(1)) * L.m[j] / ctx.rho0;
+    }
+    return box_.lo[up] + v / box_.crossSection(up);
 }
 
 template <int D>

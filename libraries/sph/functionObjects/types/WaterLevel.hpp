@@ -2,9 +2,11 @@
 // waterLevel: the water level in a standpipe or tube, from the volume of water
 // in it, as read off a graduated standpipe (falling-head test, check C3):
 //     standpipe { type waterLevel; min (0 0.1); max (0.01 0.5); up y; }
-// level = min.up + (sum over liquid particles in the box of m_j/rho0) / A, with
-// A the box's cross-section normal to `up` (2D: its width). Volume-based, so it
-// moves smoothly as water drains, not in dp steps as the top particle does. The
+// level = min.up + (sum over liquid particles of s_j m_j/rho0) / A, with A the
+// box's cross-section normal to `up` (2D: its width) and s_j the share of the
+// particle's slab (x +- dp/2 along up) inside the box. Volume-based, so it
+// moves smoothly as water drains, not in dp steps as the top particle does, nor
+// as a row of particles crosses the box's lower face. The
 // box should cover the water column only (not the soil below it) and reach above
 // the highest level. up: default the axis gravity acts along (y in 2D, z in 3D
 // when g is zero); the level is measured along +up.
