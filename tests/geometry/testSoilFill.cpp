@@ -39,6 +39,14 @@ sph::FillEnvironment<D> envOf(bool withMu = true) {
     return env;
 }
 
+sph::TaitEOS eos() {
+    sph::TaitEOS e;
+    e.rho0 = rho0;
+    e.c0 = 20;
+    e.B = e.rho0 * e.c0 * e.c0 / e.gamma;
+    return e;
+}
+
 template <int D>
 sph::FillResult<D> fill(const std::string& body, const sph::FillEnvironment<D>& env = envOf<D>()) {
     return sph::fillRegions<D>(sph::readFillSpec(sph::Dictionary::fromString(header + body, "fillDict")), env);
@@ -130,6 +138,49 @@ TEST_CASE("soil fill: liquid shares the soil's points at bulk density n rho, in 
     CHECK(before.regions[1].inSoil == 50);
     CHECK(after.regions[0].inSoil == 50);
     CHECK(before.regions[0].replaced + before.regions[1].replaced + after.regions[1].replaced == 0);
+}
+
+TEST_CASE("soil fill: poreWater spread puts free-water-sized particles in the pores", "[geometry][soil]") {
+    // 10 x 20 pore points at n = 0.25: a lattice stretched by 2 per axis, 5 x 10
+    // particles of 4x the lattice volume, the same total mass, at bulk density n rho.
+    const Real n = 0.25, dp = 0.1;
+    const std::string soil = "soil { shape box; min (0 0); max (1 2); phase solid; mode fill; porosity 0.25; "
+                             "soilDensity 2560; hydraulicConductivity 1e-4; }";
+    const std::string body = "dimension 2; dp 0.1; regions { " + soil +
+                             " water { shape box; min (0 0); max (1 3); phase liquid; mode fill; hydrostatic yes;%s } }";
+    auto with = [&](const std::string& extra) {
+        std::string b = body;
+        b.replace(b.find("%s"), 2, extra);
+        return fill<2>(b);
+    };
+    const auto lattice = with("");
+    const auto spread = with(" poreWater spread;");
+    const auto& L0 = lattice.particles.liquid;
+    const auto& L1 = spread.particles.liquid;
+    Real m0 = 0, m1 = 0;
+    std::size_t pores = 0;
+    for (std::size_t k = 0; k < L0.size(); ++k) m0 += L0.m[k];
+    for (std::size_t k = 0; k < L1.size(); ++k) {
+        m1 += L1.m[k];
+        if (L1.x[k][1] >= 2) {  // free water: unchanged
+            CHECK(L1.m[k] == Approx(L1.rho[k] * dp * dp).epsilon(1e-12));
+            continue;
+        }
+        ++pores;
+        CHECK(L1.rho[k] / eos().density(L1.p[k]) == Approx(n).epsilon(1e-12));
+        CHECK(L1.m[k] == Approx(L1.rho[k] * 4 * dp * dp).epsilon(0.02));  // volume dp^2/n
+    }
+    CHECK(pores == 50);
+    CHECK(L1.size() == L0.size() - 200 + 50);
+    CHECK(m1 == Approx(m0).epsilon(1e-12));
+    CHECK(spread.regions[1].spreadFrom == 200);
+    CHECK(spread.regions[1].spreadTo == 50);
+    CHECK(spread.regions[1].inSoil == 50);
+    CHECK_THAT(error("dimension 2; dp 0.1; regions { " + soil + " w { shape box; min (0 0); max (1 1); phase liquid; mode fill; poreWater wide; } }"),
+               Contains("spread"));
+    CHECK_THAT(error("dimension 2; dp 0.1; regions { s { shape box; min (0 0); max (1 1); phase solid; mode fill; porosity 0.3; "
+                     "soilDensity 2560; hydraulicConductivity 1e-4; poreWater spread; } }"),
+               Contains("only for liquid"));
 }
 
 TEST_CASE("soil fill: wall replaces soil and liquid, soil replaces wall and earlier soil", "[geometry][soil]") {

@@ -47,6 +47,10 @@ RegionSpec readRegion(const Dictionary& r, const std::string& name, int dim) {
     s.hydrostatic = r.getOrDefault<bool>("hydrostatic", false);
     if (s.hydrostatic && s.phase != Phase::liquid) r.fail("hydrostatic", "is only for liquid regions");
     if (s.hydrostatic && s.mode != FillMode::fill) r.fail("hydrostatic", "needs mode fill");
+    if (r.found("poreWater")) {
+        if (s.phase != Phase::liquid) r.fail("poreWater", "is only for liquid regions");
+        s.spreadPoreWater = r.getWord("poreWater", {"lattice", "spread"}) == "spread";
+    }
     s.velocity = r.getOrDefault<std::vector<double>>("velocity", std::vector<double>(dim, 0.0));
     if (int(s.velocity.size()) != dim)
         r.fail("velocity", "expected " + std::to_string(dim) + " components (the case is " + std::to_string(dim) +

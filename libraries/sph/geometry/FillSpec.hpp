@@ -23,6 +23,10 @@ struct RegionSpec {
     FillMode mode = FillMode::fill;
     bool keep = false;               // yield to earlier regions instead of replacing their particles
     bool hydrostatic = false;        // liquid only: start at rest under gravity
+    // liquid only, where it shares points with soil: lattice (light particles on
+    // the soil's points, mass n rho dp^D) or spread (particles of the free water's
+    // mass rho dp^D on a lattice stretched by n^(-1/D), as water that seeped in)
+    bool spreadPoreWater = false;
     std::vector<double> velocity;    // `dimension` components
     SoilSpec soil;                   // solid only: sets density, mass and the soil fields
     std::vector<std::pair<std::string, Real>> fields;  // extra per-particle scalars (`fields { }`)

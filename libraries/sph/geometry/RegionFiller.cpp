@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <iterator>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
@@ -21,7 +22,58 @@ struct FillPoint {
     Real rho = 0, p = 0;
     int region = 0;
     bool alive = true;
+    Real volume = 0;  // lattice volume dp^D unless set (spread pore water)
 };
+
+// poreWater spread: the liquid points of region `liq` inside soil region `soil`
+// are replaced by a lattice over their bounding box stretched by n^(-1/D) per
+// axis (rounded to whole counts), keeping the points whose dp-cell was a pore
+// point. The total mass is kept; each point takes the state of its old cell.
+template <int D>
+void spreadPoreWater(std::vector<FillPoint<D>>& pts, const std::vector<std::size_t>& pore, Real n, Real dp) {
+    if (pore.empty()) return;
+    Aabb<D> b;
+    b.lo = b.hi = pts[pore.front()].x;
+    std::unordered_map<LatticeKey, std::size_t, LatticeKeyHash> cell;
+    Real mass = 0;
+    for (std::size_t q : pore) {
+        b.lo = b.lo.cwiseMin(pts[q].x);
+        b.hi = b.hi.cwiseMax(pts[q].x);
+        cell.emplace(pts[q].key, q);
+        mass += pts[q].rho * std::pow(dp, D);
+    }
+    std::array<long long, 3> count{1, 1, 1};
+    Vec<D> step;
+    for (int d = 0; d < D; ++d) {
+        b.lo[d] -= dp / 2;
+        b.hi[d] += dp / 2;
+        count[d] = std::max(1LL, std::llround((b.hi[d] - b.lo[d]) / dp * std::pow(n, Real(1) / D)));
+        step[d] = (b.hi[d] - b.lo[d]) / Real(count[d]);
+    }
+    std::vector<FillPoint<D>> added;
+    std::array<long long, 3> k{0, 0, 0};
+    for (k[2] = 0; k[2] < count[2]; ++k[2])
+        for (k[1] = 0; k[1] < count[1]; ++k[1])
+            for (k[0] = 0; k[0] < count[0]; ++k[0]) {
+                Vec<D> x;
+                LatticeKey key{0, 0, 0};
+                for (int d = 0; d < D; ++d) {
+                    x[d] = b.lo[d] + (Real(k[d]) + Real(0.5)) * step[d];
+                    key[d] = static_cast<long long>(std::floor(x[d] / dp));
+                }
+                const auto it = cell.find(key);
+                if (it == cell.end()) continue;
+                FillPoint<D> q = pts[it->second];
+                q.x = x;
+                added.push_back(q);
+            }
+    if (added.empty()) return;  // a pore region thinner than one stretched spacing: keep the lattice
+    for (std::size_t q : pore) pts[q].alive = false;
+    Real addedMass = 0;
+    for (const auto& q : added) addedMass += q.rho;
+    for (auto& q : added) q.volume = mass / addedMass;  // m = rho volume sums to the old mass
+    pts.insert(pts.end(), added.begin(), added.end());
+}
 
 // Per lattice point, the index of its newest particle of each phase.
 constexpr std::size_t none = std::size_t(-1);
@@ -187,12 +239,25 @@ FillResult<D> fillRegions(const FillSpec& spec, const FillEnvironment<D>& env) {
 
     // Liquid in soil: bulk density n rho_free, so that the EOS, fed the intrinsic
     // density rho/n (MODEL.md §4), gives the free water's pressure, kept as is.
-    for (auto& q : pts) {
+    std::map<std::pair<int, int>, std::vector<std::size_t>> poreSets;  // (liquid region, soil region) -> points
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        auto& q = pts[i];
         if (!q.alive || spec.regions[q.region].phase != Phase::liquid) continue;
         const std::size_t s = slot(at.at(q.key), Phase::solid);
         if (s == none || !pts[s].alive) continue;
         q.rho *= spec.regions[pts[s].region].soil.porosity;
         ++out.regions[q.region].inSoil;
+        if (spec.regions[q.region].spreadPoreWater) poreSets[{q.region, pts[s].region}].push_back(i);
+    }
+    for (const auto& [regions, set] : poreSets) {
+        const std::size_t before = pts.size();
+        spreadPoreWater<D>(pts, set, spec.regions[regions.second].soil.porosity, dp);
+        if (pts.size() == before) continue;  // kept on the lattice
+        RegionReport& rep = out.regions[regions.first];
+        rep.spreadFrom += set.size();
+        rep.spreadTo += pts.size() - before;
+        rep.inSoil = rep.inSoil - set.size() + (pts.size() - before);
+        rep.final = rep.final - set.size() + (pts.size() - before);
     }
 
     Label nextId = 0;
@@ -214,7 +279,7 @@ FillResult<D> fillRegions(const FillSpec& spec, const FillEnvironment<D>& env) {
             for (int d = 0; d < D; ++d) set.v[k][d] = r.velocity[d];
             set.a[k] = Vec<D>::Zero();
             set.rho[k] = q.rho;
-            set.m[k] = q.rho * volume;
+            set.m[k] = q.rho * (q.volume > 0 ? q.volume : volume);
             set.p[k] = q.p;
             for (const auto& [name, value] : fields[q.region]) set.extra[name][k] = value;
             ++k;

@@ -34,7 +34,8 @@ struct RegionReport {
     std::size_t placed = 0;    // particles the region put down
     std::size_t replaced = 0;  // earlier particles it removed
     std::size_t final = 0;     // of its particles, those no later region removed
-    std::size_t inSoil = 0;    // liquid: of the final ones, those sharing a point with soil
+    std::size_t inSoil = 0;    // liquid: of the final ones, those in soil
+    std::size_t spreadFrom = 0, spreadTo = 0;  // liquid with poreWater spread: lattice points -> particles
     std::optional<PermeabilityConversion> conversion = std::nullopt;  // solid given by intrinsicPermeability
 };
 

@@ -60,8 +60,10 @@ void printSummary(const std::vector<RegionReport>& regions) {
         std::cout << std::setw(16) << r.name << std::setw(8) << phaseName(r.phase) << std::setw(10) << r.shape
                   << std::setw(12) << (r.mode == FillMode::fill ? "fill" : "wallLayers") << r.final;
         if (r.replaced) std::cout << "  (replaced " << r.replaced << " earlier)";
-        if (r.final != r.placed) std::cout << "  (" << r.placed - r.final << " of " << r.placed << " replaced by later regions)";
+        const std::size_t removed = r.placed + r.spreadTo - r.spreadFrom - r.final;
+        if (removed) std::cout << "  (" << removed << " of " << r.placed << " replaced by later regions)";
         if (r.inSoil) std::cout << "  (" << r.inSoil << " in soil: density n rho)";
+        if (r.spreadFrom) std::cout << "  (pore water spread: " << r.spreadFrom << " lattice points -> " << r.spreadTo << " particles)";
         if (r.final == 0) std::cout << "  WARNING: nothing left of this region";
         std::cout << "\n";
     }
