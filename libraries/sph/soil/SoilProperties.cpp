@@ -7,7 +7,7 @@
 namespace sph {
 
 SoilProperties SoilProperties::read(const Dictionary& d) {
-    d.checkKeys({"model", "adaptiveSmoothing", "maxSmoothingRatio", "minPorosity", "permeability", "suction", "waterContent"});
+    d.checkKeys({"model", "adaptiveSmoothing", "maxSmoothingRatio", "minPorosity", "permeability", "suction", "waterContent", "liquidDensity"});
     SoilProperties s;
     s.porosityCorrection = d.getWordOrDefault("model", {"improved", "previous"}, "improved") == "improved";
     s.adaptiveSmoothing = d.getOrDefault<bool>("adaptiveSmoothing", true);

@@ -264,13 +264,19 @@ private:
         // - where theta < thetaS the pores are partly empty: the water there carries
         //   no EOS tension (no clumping at a front), only the suction;
         // - the liquid's pressure is then p_EOS - S.
-        const Real rho0 = lp_.eos.rho0, thetaS = sp_.unsaturated.retention.thetaS;
+        // - liquidDensity summation (saturated seepage): the bulk density itself is
+        //   rho0 theta in the soil, so the volumes m/rho of the pressure and
+        //   continuity sums tile space (the continuity density let theta drift to
+        //   0.45-0.50 at n = 0.4 in a falling-head test, and the flux with it).
+        const Real rho0 = lp_.eos.rho0, floorBelow = sp_.unsaturated.retention.thetaS;
+        const bool summation = sp_.unsaturated.summationDensity;
 #pragma omp parallel for schedule(static)
         for (long i = 0; i < N; ++i) {
             Real pe;
             if (w_.porosity[i] < soilPorosityLimit) {
+                if (summation) L.rho[i] = rho0 * w_.theta[i];
                 pe = lp_.eos.pressure(rho0 * w_.theta[i] / w_.nEff[i]);
-                if (w_.theta[i] < thetaS) pe = std::max(pe, Real(0));
+                if (w_.theta[i] < floorBelow) pe = std::max(pe, Real(0));
             } else {
                 pe = lp_.eos.pressure(L.rho[i] / w_.nEff[i]);
             }

@@ -50,6 +50,11 @@ UnsaturatedSoil UnsaturatedSoil::read(const Dictionary& d) {
     } else if (d.found("suction")) {
         d.fail("suction", "expected a sub-dictionary { type none|Hazen; C 1.5e-5; D10 3.84e-5; }");
     }
+    if (d.found("liquidDensity")) {
+        u.summationDensity = d.getWord("liquidDensity", {"continuity", "summation"}) == "summation";
+        if (u.summationDensity && !d.found("waterContent"))
+            d.fail("liquidDensity", "liquidDensity summation uses the water content: add waterContent { thetaR 0; thetaS <n>; }");
+    }
     // Theta needs the residual and saturated water contents, which belong to the soil: no default.
     if (const Dictionary* w = d.subDictPtr("waterContent")) {
         w->checkKeys({"thetaR", "thetaS"});
@@ -71,7 +76,7 @@ std::string UnsaturatedSoil::summary() const {
     std::ostringstream o;
     o << "permeability " << (permeability.type == PhasePermeability::Type::absolute ? "absolute" : "van Genuchten-Mualem (psi " + std::to_string(permeability.psi) + ", xi " + std::to_string(permeability.xi) + ")")
       << ", suction " << (suction.type == Suction::Type::none ? "none" : "Hazen (C " + std::to_string(suction.C) + " m^2, D10 " + std::to_string(suction.D10) + " m)");
-    if (active()) o << ", partly saturated soil (EOS from the water content), Theta = (theta - " << retention.thetaR << ")/(" << retention.thetaS << " - " << retention.thetaR << ")";
+    if (active()) o << ", partly saturated soil (EOS from the water content" << (summationDensity ? ", bulk density by summation" : "") << "), Theta = (theta - " << retention.thetaR << ")/(" << retention.thetaS << " - " << retention.thetaR << ")";
     return o.str();
 }
 

@@ -49,6 +49,10 @@ struct UnsaturatedSoil {
     // so that the four variants of an absorption test share one model.
     bool active() const { return retentionGiven; }
     bool retentionGiven = false;
+    // liquidDensity summation: the liquid's bulk density in the soil is rho0 theta
+    // (saturated seepage, e.g. the falling-head test); continuity (default) keeps
+    // the continuity density for the volumes (wetting fronts in dry soil).
+    bool summationDensity = false;
     bool modelsOn() const { return permeability.type != PhasePermeability::Type::absolute || suction.type != Suction::Type::none; }
 
     // Reads 'permeability', 'suction' and 'waterContent' of constant/soilProperties.
