@@ -180,3 +180,42 @@ TEST_CASE("water absorption into dry sand: the front advances, suction speeds it
     CHECK(hazen.frontDepth > 1.5 * none.frontDepth);
     CHECK(phase.frontDepth < 0.9 * hazen.frontDepth);
 }
+
+TEST_CASE("falling-head regression: K from the standpipe level within 5 % at n = 0.5 (check C3)", "[soil][physics][fallingHead]") {
+    // The fallingHead tutorial's sample (L = 0.04 m, head 0.1 m, a = A, dp 2 mm),
+    // saturated at n = 0.5 with spread pore water and liquidDensity summation,
+    // K = 1e-2 m/s, evaluated by sphFallingHead over 0.1 ... 0.5 s (a 10 % head fall).
+    TempDir c("fallingHead");
+    c.write("system/fillDict", header("fillDict") + "dimension 2;\ndp 0.002;\nregions\n{\n"
+            "sample { shape box; min (0 0); max (0.02 0.04); phase solid; mode fill; porosity 0.5; soilDensity 2560; hydraulicConductivity 1e-2; }\n"
+            "water { shape box; min (0 0); max (0.02 0.1); phase liquid; mode fill; hydrostatic yes; poreWater spread; }\n}\n");
+    ControlDict cd;
+    cd.endTime = 0.5;
+    cd.writeInterval = 0.5;
+    cd.deltaT = 1e-5;
+    cd.logInterval = 100000;
+    cd.extra = "functions { standpipe { type waterLevel; min (0 0.04); max (0.02 0.16); writeControl runTime; writeInterval 0.005; } }\n";
+    std::string text = cd.text();
+    text.replace(text.find("liquidSph"), 9, "soilWaterSph");
+    c.write("system/controlDict", text);
+    c.write("system/sphSchemes", header("sphSchemes") + "kernel WendlandC2;\ndensityDiffusion { type Fourtakas; delta 0.1; }\n"
+                                 "viscosity { type laminarArtificial; alpha 0.02; }\npressureGradient volume;\n");
+    c.write("constant/liquidProperties", liquidProperties(1000, 1e-3, 20));
+    c.write("constant/g", gravity(0, -9.81));
+    c.write("constant/domain", header("domain") + "min (0 0);\nmax (0.02 0.16);\nperiodic (x);\noutflow (ymin);\n");
+    c.write("constant/soilProperties", header("soilProperties") + "model improved;\nadaptiveSmoothing no;\nliquidDensity summation;\n"
+            "waterContent { thetaR 0; thetaS 0.5; }\n");
+    const std::string env = "env " + defaultThreads() + " ";
+    const std::string cmd = "cd '" + c.str() + "' && " + env + "'" SPH_BIN_DIR "/sphFill' > log.fill 2>&1 && " + env + "'" SPH_BIN_DIR
+                            "/soilWaterSph' > log 2>&1 && '" SPH_BIN_DIR "/sphFallingHead' -func standpipe -L 0.04 -t1 0.1 -t2 0.5 -input 1e-2 > log.fh 2>&1";
+    const int status = std::system(cmd.c_str());
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    INFO((fs::exists(c / "log") ? c.read("log") : std::string()) + (fs::exists(c / "log.fh") ? c.read("log.fh") : std::string()));
+    REQUIRE(code == 0);
+    const std::string out = c.read("log.fh");
+    const auto at = out.find("\nK = ");
+    REQUIRE(at != std::string::npos);
+    const Real Kmeasured = std::strtod(out.c_str() + at + 5, nullptr);
+    INFO("K measured " << Kmeasured);
+    CHECK(std::abs(Kmeasured / 1e-2 - 1) <= 0.05);
+}
