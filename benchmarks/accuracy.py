@@ -1,9 +1,11 @@
 #!/usr/bin/python3
 """Run time against error (issue 5): the dam break (front-speed error and mean
-error in Z against Martin & Moyce) and Poiseuille flow (L2 error against the
-analytic series), each at three resolutions, one curve per scheme choice.
-Called by `benchmarks/run --accuracy`; writes docs/benchmarks/accuracy.csv,
-docs/benchmarks/accuracy.png and docs/benchmarks/accuracy.md."""
+error in Z against Martin & Moyce), Poiseuille flow (L2 error against the
+analytic series) and the falling-head test (K error, JIS A 1218 evaluation),
+each at three resolutions, one curve per scheme choice.
+Called by `benchmarks/run --accuracy [dam break|Poiseuille|falling head ...]`:
+with case names, only those are rerun and the other rows are kept from the last
+accuracy.csv. Writes docs/benchmarks/accuracy.csv, accuracy.png and accuracy.md."""
 import csv
 import math
 import os
@@ -18,8 +20,11 @@ OUT = bench.OUT
 SCHEMES = {"WendlandC2": [], "cubicSpline": [("system/sphSchemes", "kernel", "cubicSpline")]}
 
 
-def wall(case):
-    log = open(os.path.join(case, "log.liquidSph.2")).read()
+CASES = ("dam break", "Poiseuille", "falling head")
+
+
+def wall(case, solver="liquidSph"):
+    log = open(os.path.join(case, f"log.{solver}.2")).read()
     return float(re.findall(r"ClockTime = ([0-9.]+) s", log)[-1])
 
 
@@ -55,13 +60,39 @@ def poiseuille(scheme, edits, n):
     return dict(case="Poiseuille", scheme=scheme, resolution=n, wall_s=wall(case), error=math.sqrt(np.sum((u - ua) ** 2) / np.sum(ua**2)))
 
 
-def main():
+def falling_head(scheme, edits, n):
+    """The fallingHead tutorial's sample (n 0.4, K 1e-2 m/s, L 0.04 m) at L/dp = n, 1 s."""
+    L, K = 0.04, 1e-2
+    case = bench.prepare(f"acc_fh_{scheme}_{n}", os.path.join(ROOT, "tutorials/soilWaterSph/fallingHead"),
+                         [("system/fillDict", "dp", repr(L / n)), ("system/controlDict", "endTime", "1"),
+                          ("system/controlDict", "writeInterval", "1"),
+                          ("system/controlDict", "functions/standpipe/writeInterval", "0.005")] + edits)
+    bench.solve(case, 2, "soilWaterSph")
+    out = bench.run([os.path.join(bench.BIN, "sphFallingHead"), "-case", case, "-func", "standpipe", "-L", repr(L),
+                     "-t1", "0.2", "-t2", "1", "-input", repr(K)])
+    Km = float(re.search(r"^K = (\S+) m/s", out, re.M).group(1))
+    return dict(case="falling head", scheme=scheme, resolution=n, wall_s=wall(case, "soilWaterSph"), error=abs(Km / K - 1))
+
+
+def main(only=()):
     rows = []
+    path = os.path.join(OUT, "accuracy.csv")
+    if only and os.path.exists(path):  # keep the rows of the cases not rerun
+        rows = [dict(r, resolution=int(r["resolution"]), wall_s=float(r["wall_s"]), error=float(r["error"]),
+                     error2=float(r["error2"]) if r["error2"] else "")
+                for r in csv.DictReader(open(path)) if r["case"] not in only]
+    run_ = lambda c: not only or c in only
     for scheme, edits in SCHEMES.items():
-        for n in (25, 50, 100):
-            rows.append(dam_break(scheme, edits, n)); print(rows[-1], flush=True)
-        for n in (10, 20, 40):
-            rows.append(poiseuille(scheme, edits, n)); print(rows[-1], flush=True)
+        if run_("dam break"):
+            for n in (25, 50, 100):
+                rows.append(dam_break(scheme, edits, n)); print(rows[-1], flush=True)
+        if run_("Poiseuille"):
+            for n in (10, 20, 40):
+                rows.append(poiseuille(scheme, edits, n)); print(rows[-1], flush=True)
+        if run_("falling head"):
+            for n in (10, 20, 40):
+                rows.append(falling_head(scheme, edits, n)); print(rows[-1], flush=True)
+    rows.sort(key=lambda r: (list(SCHEMES).index(r["scheme"]), CASES.index(r["case"]), r["resolution"]))
     with open(os.path.join(OUT, "accuracy.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=["case", "scheme", "resolution", "wall_s", "error", "error2"])
         w.writeheader()
@@ -71,7 +102,7 @@ def main():
              "| case | scheme | resolution | wall time [s] | error |", "|---|---|---|---|---|"]
     for r in rows:
         e = (f"front speed {100 * r['error']:.1f} %, mean error in Z {100 * r['error2']:.1f} %" if r["case"] == "dam break"
-             else f"L2 {100 * r['error']:.2f} %")
+             else f"K {100 * r['error']:.1f} %" if r["case"] == "falling head" else f"L2 {100 * r['error']:.2f} %")
         lines.append(f"| {r['case']} | {r['scheme']} | {'a/dp' if r['case'] == 'dam break' else 'L/dp'} = {r['resolution']} | {r['wall_s']:.1f} | {e} |")
     lines += ["", "![run time against error](accuracy.png)"]
     open(os.path.join(OUT, "accuracy.md"), "w").write("\n".join(lines) + "\n")
@@ -79,8 +110,9 @@ def main():
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, 2, figsize=(9, 3.8))
-    for ax, case, label in ((axes[0], "dam break", "front-speed error"), (axes[1], "Poiseuille", "L2 error")):
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
+    for ax, case, label in ((axes[0], "dam break", "front-speed error"), (axes[1], "Poiseuille", "L2 error"),
+                            (axes[2], "falling head", "|K/K_input - 1|")):
         for scheme in SCHEMES:
             pts = [(r["wall_s"], r["error"]) for r in rows if r["case"] == case and r["scheme"] == scheme]
             ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=scheme)
@@ -94,4 +126,5 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    import sys
+    main(tuple(a for a in sys.argv[1:] if a in CASES))

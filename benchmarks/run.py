@@ -8,7 +8,8 @@ Runs, on the built tree, with 1 and 2 OpenMP threads:
   - cost growth: time per step per particle for N = 1e4 ... 1e6 (2D);
   - peak resident memory per particle.
 --full also runs the reference dam break to t = 0.8 s (the reference code: 321 s).
---accuracy instead runs the run-time-against-error study (accuracy.py).
+--accuracy instead runs the run-time-against-error study (accuracy.py); with
+case names ("dam break", "Poiseuille", "falling head") only those are rerun.
 Writes docs/benchmarks/benchmarks.csv, docs/benchmarks/scaling.png and docs/benchmarks.md.
 """
 import csv
@@ -39,7 +40,8 @@ def run(cmd, cwd=None, threads=2):
 def prepare(name, source, edits):
     case = os.path.join(WORK, name)
     shutil.rmtree(case, ignore_errors=True)
-    shutil.copytree(source, case, ignore=shutil.ignore_patterns("[0-9]*", "VTK", "postProcessing", "log.*", "aOverDp*"))
+    shutil.copytree(source, case, ignore=shutil.ignore_patterns("[0-9]*", "VTK", "postProcessing", "log.*", "aOverDp*",
+                                                              "improved_*", "previous_*", "absolute_*", "vanGenuchten*"))
     for (file, entry, value) in edits:
         run([os.path.join(BIN, "sphDictionary"), os.path.join(case, file), "-entry", entry, "-set", value])
     run([os.path.join(BIN, "sphFill"), "-case", case])
@@ -200,6 +202,6 @@ if __name__ == "__main__":
     if "--accuracy" in sys.argv[1:]:
         sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
         import accuracy
-        accuracy.main()
+        accuracy.main(tuple(a for a in sys.argv[1:] if a in accuracy.CASES))
     else:
         main("--full" in sys.argv[1:])

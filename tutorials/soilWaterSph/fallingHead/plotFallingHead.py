@@ -22,7 +22,7 @@ def main():
         m = re.match(r"(\w+)_n([\d.]+)_K([\de.+-]+)$", os.path.basename(case))
         if m:
             rows.append((m.group(1), float(m.group(2)), float(m.group(3)), result(case)))
-    lines = ["# falling-head test, K = (a L/(A dt)) ln(h1/h2) from the standpipe level (a = A, L = 0.04 m)",
+    lines = ["# falling-head test, K = (a L/(A dt)) ln(h1/h2) from the standpipe level (a = A, L = 0.04 m; 0.16 m at K = 1e-1)",
              "# target |K/Kin - 1| <= 5 % (paper: up to 26.1 %); nan: the run did not finish",
              "# model     n     Kin[m/s]   K[m/s]     K/Kin-1"]
     worst = {}
