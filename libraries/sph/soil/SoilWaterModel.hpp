@@ -20,10 +20,15 @@ public:
     SoilWaterModel(const Schemes& s, const LiquidProperties& lp, const SoilProperties& sp, const Vec<D>& g,
                    const Box<D>& box, Real dp, soil::PressureForm form)
         : s_(s), lp_(lp), sp_(sp), g_(g), box_(box), dp_(dp), h0_(s.hCoeff * dp), form_(form) {
-        // Grid for the base smoothing length; larger h reach further cells.
-        liqCells_.setGrid(box_, K::supportFactor * h0_);
-        wallCells_.setGrid(box_, K::supportFactor * h0_);
-        solidCells_.setGrid(box_, K::supportFactor * h0_);
+        // Grid for the base smoothing length, 5 % wider: the adaptive h of
+        // liquid at a slightly low density (h a few % above h0) would otherwise
+        // make every query reach a second ring of cells (2.8x the candidates;
+        // measured: the fixed-skeleton benchmark's neighbour search took 2.8x
+        // that of the same liquid without soil). Larger h reach further cells.
+        const Real cell = Real(1.05) * K::supportFactor * h0_;
+        liqCells_.setGrid(box_, cell);
+        wallCells_.setGrid(box_, cell);
+        solidCells_.setGrid(box_, cell);
         dens_ = {s.delta, lp.eos.c0, lp.eos.rho0, g};
         mom_ = {lp.mu, s.alpha, lp.eos.c0, g};
     }
