@@ -35,10 +35,8 @@ FreeSurfaceHeight<D>::FreeSurfaceHeight(const std::string& name, const Dictionar
 
 template <int D>
 int FreeSurfaceHeight<D>::upAxis(const SampleContext<D>& ctx) const {
-    if (up_ >= 0) return up_;
-    int k = D - 1;
-    if (ctx.g.norm() > 0) ctx.g.cwiseAbs().maxCoeff(&k);
-    if (k == axis_)
+    const int k = upAxisOf<D>(up_, ctx.g);
+    if (up_ < 0 && k == axis_)
         throw InputError("freeSurfaceHeight '" + this->name_ + "': gravity acts along the sampling axis '" +
                              axisNames<D>()[k] + "'; give 'up'", file_, line_);
     return k;

@@ -69,4 +69,14 @@ int readAxis(const Dictionary& d, const std::string& key) {
     return w == "x" ? 0 : w == "y" ? 1 : 2;
 }
 
+// The `up` axis of a measurement: as given (>= 0), else the axis of the largest
+// gravity component (the last axis when g is zero).
+template <int D>
+int upAxisOf(int given, const Vec<D>& g) {
+    if (given >= 0) return given;
+    int k = D - 1;
+    if (g.norm() > 0) g.cwiseAbs().maxCoeff(&k);
+    return k;
+}
+
 }  // namespace sph::fo

@@ -22,16 +22,8 @@ WaterExtent<D>::WaterExtent(const std::string& name, const Dictionary& dict, con
       up_(dict.found("up") ? readAxis<D>(dict, "up") : -1) {}
 
 template <int D>
-int WaterExtent<D>::upAxis(const SampleContext<D>& ctx) const {
-    if (up_ >= 0) return up_;
-    int k = D - 1;
-    if (ctx.g.norm() > 0) ctx.g.cwiseAbs().maxCoeff(&k);
-    return k;
-}
-
-template <int D>
 std::pair<Real, Real> WaterExtent<D>::ends(const SampleContext<D>& ctx) const {
-    const int up = upAxis(ctx);
+    const int up = upAxisOf<D>(up_, ctx.g);
     const auto& L = ctx.particles.liquid;
     Real upper = -std::numeric_limits<Real>::infinity(), lower = std::numeric_limits<Real>::infinity();
     for (std::size_t j = 0; j < L.size(); ++j) {
@@ -48,7 +40,7 @@ template <int D>
 void WaterExtent<D>::execute(const SampleContext<D>& ctx, double t) {
     const char* ax = "xyz";
     std::ofstream& out = this->output("# waterExtent '" + this->name_ + "': upper and lower end of the liquid along " +
-                                      ax[upAxis(ctx)] + " in the box (particle edges, size (m/rho)^(1/D))\n"
+                                      ax[upAxisOf<D>(up_, ctx.g)] + " in the box (particle edges, size (m/rho)^(1/D))\n"
                                       "# time[s] upper[m] lower[m]");
     const auto [upper, lower] = ends(ctx);
     out << Num{t} << ' ' << Num{upper} << ' ' << Num{lower} << '\n' << std::flush;

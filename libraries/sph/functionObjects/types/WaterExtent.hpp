@@ -26,8 +26,6 @@ public:
     std::pair<Real, Real> ends(const SampleContext<D>& ctx) const;
 
 private:
-    int upAxis(const SampleContext<D>& ctx) const;
-
     SampleBox<D> box_;
     int up_ = -1;  // -1: from gravity
 };

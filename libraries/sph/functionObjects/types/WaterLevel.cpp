@@ -20,22 +20,13 @@ WaterLevel<D>::WaterLevel(const std::string& name, const Dictionary& dict, const
       box_(readSampleBox<D>(dict)),
       up_(dict.found("up") ? readAxis<D>(dict, "up") : -1) {}
 
-// As freeSurfaceHeight: the axis of the largest gravity component.
-template <int D>
-int WaterLevel<D>::upAxis(const SampleContext<D>& ctx) const {
-    if (up_ >= 0) return up_;
-    int k = D - 1;
-    if (ctx.g.norm() > 0) ctx.g.cwiseAbs().maxCoeff(&k);
-    return k;
-}
-
 template <int D>
 Real WaterLevel<D>::level(const SampleContext<D>& ctx) const {
     // Each particle counts with the share of its slab [x - dp/2, x + dp/2] along
     // `up` that lies in the box: a row of free water sinking through the box's
     // lower face (the top of a soil sample) lowers the level continuously, not
     // in one dp step, so short JIS windows are meaningful.
-    const int up = upAxis(ctx);
+    const int up = upAxisOf<D>(up_, ctx.g);
     const auto& L = ctx.particles.liquid;
     const Real half = Real(0.5) * ctx.dp;
     Real v = 0;
@@ -53,7 +44,7 @@ Real WaterLevel<D>::level(const SampleContext<D>& ctx) const {
 template <int D>
 void WaterLevel<D>::execute(const SampleContext<D>& ctx, double t) {
     const char* ax = "xyz";
-    std::ofstream& out = this->output("# waterLevel '" + this->name_ + "': " + ax[upAxis(ctx)] +
+    std::ofstream& out = this->output("# waterLevel '" + this->name_ + "': " + ax[upAxisOf<D>(up_, ctx.g)] +
                                       " level = box min + sum_liquid m/rho0 in the box / cross-section\n"
                                       "# time[s] level[m]");
     out << Num{t} << ' ' << Num{level(ctx)} << '\n' << std::flush;

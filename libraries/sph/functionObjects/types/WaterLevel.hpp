@@ -28,8 +28,6 @@ public:
     Real level(const SampleContext<D>& ctx) const;
 
 private:
-    int upAxis(const SampleContext<D>& ctx) const;
-
     SampleBox<D> box_;
     int up_ = -1;  // -1: from gravity
 };
