@@ -7,27 +7,18 @@
 
 namespace sph::fo {
 
-namespace {
-const Dictionary& checked(const Dictionary& d) {
-    checkFunctionKeys(d, {"min", "max", "up"});
-    return d;
-}
-}  // namespace
-
 template <int D>
 WaterExtent<D>::WaterExtent(const std::string& name, const Dictionary& dict, const std::string& caseDir,
                             const std::string& startTimeName)
-    : FunctionObject<D>(name, checked(dict), caseDir, startTimeName),
-      box_(readSampleBox<D>(dict)),
-      up_(dict.found("up") ? readAxis<D>(dict, "up") : -1) {}
+    : TubeMeasure<D>(name, dict, caseDir, startTimeName) {}
 
 template <int D>
 std::pair<Real, Real> WaterExtent<D>::ends(const SampleContext<D>& ctx) const {
-    const int up = upAxisOf<D>(up_, ctx.g);
+    const int up = this->upAxis(ctx);
     const auto& L = ctx.particles.liquid;
     Real upper = -std::numeric_limits<Real>::infinity(), lower = std::numeric_limits<Real>::infinity();
     for (std::size_t j = 0; j < L.size(); ++j) {
-        if (!box_.contains(L.x[j])) continue;
+        if (!this->box_.contains(L.x[j])) continue;
         const Real half = Real(0.5) * std::pow(L.m[j] / L.rho[j], Real(1) / D);
         upper = std::max(upper, L.x[j][up] + half);
         lower = std::min(lower, L.x[j][up] - half);
@@ -40,7 +31,7 @@ template <int D>
 void WaterExtent<D>::execute(const SampleContext<D>& ctx, double t) {
     const char* ax = "xyz";
     std::ofstream& out = this->output("# waterExtent '" + this->name_ + "': upper and lower end of the liquid along " +
-                                      ax[upAxisOf<D>(up_, ctx.g)] + " in the box (particle edges, size (m/rho)^(1/D))\n"
+                                      ax[this->upAxis(ctx)] + " in the box (particle edges, size (m/rho)^(1/D))\n"
                                       "# time[s] upper[m] lower[m]");
     const auto [upper, lower] = ends(ctx);
     out << Num{t} << ' ' << Num{upper} << ' ' << Num{lower} << '\n' << std::flush;

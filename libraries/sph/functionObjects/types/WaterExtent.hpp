@@ -7,15 +7,14 @@
 // (so the ends are the edges of the water, not particle centres, in free water
 // and in soil, where the liquid is spread over 1/n of the volume).
 // up: default the axis gravity acts along. Columns: time upper lower.
-#include "sph/functionObjects/FunctionObject.hpp"
-#include "sph/functionObjects/types/SampleBox.hpp"
+#include "sph/functionObjects/types/TubeMeasure.hpp"
 
 #include <utility>
 
 namespace sph::fo {
 
 template <int D>
-class WaterExtent : public FunctionObject<D> {
+class WaterExtent : public TubeMeasure<D> {
 public:
     static constexpr const char* typeName = "waterExtent";
     WaterExtent(const std::string& name, const Dictionary& dict, const std::string& caseDir,
@@ -24,10 +23,6 @@ public:
 
     // (upper, lower); both NaN when the box holds no liquid.
     std::pair<Real, Real> ends(const SampleContext<D>& ctx) const;
-
-private:
-    SampleBox<D> box_;
-    int up_ = -1;  // -1: from gravity
 };
 
 }  // namespace sph::fo

@@ -11,13 +11,12 @@
 // the highest level. up: default the axis gravity acts along (y in 2D, z in 3D
 // when g is zero); the level is measured along +up.
 // Columns: time level.
-#include "sph/functionObjects/FunctionObject.hpp"
-#include "sph/functionObjects/types/SampleBox.hpp"
+#include "sph/functionObjects/types/TubeMeasure.hpp"
 
 namespace sph::fo {
 
 template <int D>
-class WaterLevel : public FunctionObject<D> {
+class WaterLevel : public TubeMeasure<D> {
 public:
     static constexpr const char* typeName = "waterLevel";
     WaterLevel(const std::string& name, const Dictionary& dict, const std::string& caseDir,
@@ -26,10 +25,6 @@ public:
 
     // The level (also used by the tests).
     Real level(const SampleContext<D>& ctx) const;
-
-private:
-    SampleBox<D> box_;
-    int up_ = -1;  // -1: from gravity
 };
 
 }  // namespace sph::fo
