@@ -152,6 +152,30 @@ TEST_CASE("restart: the result does not depend on the thread count", "[restart]"
     requireSameFolder(one, two, "0.025");
 }
 
+// The Verlet skin only changes how often the list is built: neighbours are
+// summed in index order, and the pairs beyond the support add exact zeros.
+TEST_CASE("restart: the neighbour-list skin does not change the result", "[restart]") {
+    TempDir rebuilt("skin-0"), kept("skin-0.15");
+    makeDamBreak(rebuilt, damBreakControl("ascii", 0.025));
+    makeDamBreak(kept, damBreakControl("ascii", 0.025));
+    rebuilt.write("system/sphSchemes", std::string(schemes) + "neighbourSkin 0;\n");
+    kept.write("system/sphSchemes", std::string(schemes) + "neighbourSkin 0.15;\n");
+    requireRun(runLiquidSph(rebuilt.path(), "log"), "skin 0");
+    requireRun(runLiquidSph(kept.path(), "log"), "skin 0.15");
+    requireSameFolder(rebuilt, kept, "0.025");
+    auto builds = [](const std::string& log) {
+        std::smatch m;
+        REQUIRE(std::regex_search(log, m, std::regex(R"(Steps (\d+),[^\n]*\nNeighbour list: (\d+) builds)")));
+        return std::make_pair(std::stol(m[1]), std::stol(m[2]));
+    };
+    const auto [steps0, builds0] = builds(readBytes(rebuilt / "log"));
+    const auto [steps1, builds1] = builds(readBytes(kept / "log"));
+    CHECK(steps0 == steps1);
+    CHECK(builds0 >= steps0);          // skin 0: every step, plus the start
+    CHECK(builds1 * 3 < steps1);       // a 0.15 skin keeps the list for several steps
+    CHECK(builds1 * 20 >= steps1);     // but the reordering every 20 steps renumbers the particles
+}
+
 TEST_CASE("solver refuses to overwrite later time folders", "[restart]") {
     TempDir c("refuse");
     ControlDict cd = damBreakControl("ascii", 0.01);

@@ -1,6 +1,7 @@
 #pragma once
 // Monaghan's M4 cubic spline, support radius 2h, normalised in 2D and 3D.
 #include "sph/core/Types.hpp"
+#include <algorithm>
 #include <cmath>
 
 namespace sph {
@@ -21,16 +22,16 @@ public:
     Real W(Real r) const {
         const Real q = r * invH_;
         if (q < 1) return sigma_ * (1 - Real(1.5) * q * q + Real(0.75) * q * q * q);
-        if (q < 2) { const Real t = 2 - q; return sigma_ * Real(0.25) * t * t * t; }
-        return 0;
+        const Real t = std::max(2 - q, Real(0));  // zero beyond 2h without a second branch
+        return sigma_ * Real(0.25) * t * t * t;
     }
     // (dW/dr)/r, so that grad_i W_ij = x_ij * F(r); finite as r -> 0.
     Real F(Real r) const {
         const Real q = r * invH_;
         const Real s = sigma_ * invH_ * invH_;
         if (q < 1) return s * (Real(-3) + Real(2.25) * q);
-        if (q < 2) { const Real t = 2 - q; return -s * Real(0.75) * t * t / q; }
-        return 0;
+        const Real t = std::max(2 - q, Real(0));
+        return -s * Real(0.75) * t * t / q;
     }
 
     // Same kernel for a pair smoothing length h (adaptive h, MODEL.md §9 target at low n).

@@ -1,6 +1,7 @@
 #pragma once
 // Wendland C2 kernel (Wendland 1995), support radius 2h, normalised in 2D and 3D.
 #include "sph/core/Types.hpp"
+#include <algorithm>
 #include <cmath>
 
 namespace sph {
@@ -19,17 +20,16 @@ public:
     Real radius() const { return supportFactor * h_; }
 
     Real W(Real r) const {
+        // Branch-free (zero beyond 2h): Verlet lists carry pairs just outside the
+        // support, and a data-dependent branch there costs more than the arithmetic.
         const Real q = r * invH_;
-        if (q >= 2) return 0;
-        const Real t = 1 - Real(0.5) * q;
+        const Real t = std::max(1 - Real(0.5) * q, Real(0));
         const Real t2 = t * t;
         return sigma_ * t2 * t2 * (2 * q + 1);
     }
     // (dW/dr)/r: dW/dq = -5 q sigma (1 - q/2)^3.
     Real F(Real r) const {
-        const Real q = r * invH_;
-        if (q >= 2) return 0;
-        const Real t = 1 - Real(0.5) * q;
+        const Real t = std::max(1 - Real(0.5) * r * invH_, Real(0));
         return Real(-5) * sigma_ * t * t * t * invH_ * invH_;
     }
 

@@ -3,7 +3,8 @@
 // diffusion, or summation density. One gather loop per particle (deterministic
 // with any thread count, so a restart reproduces an uninterrupted run).
 #include "sph/neighbours/CellList.hpp"
-#include "sph/neighbours/NeighbourList.hpp"
+#include "sph/liquid/PairFactors.hpp"
+#include "sph/neighbours/VerletList.hpp"
 #include "sph/particles/ParticleSet.hpp"
 #include "sph/solver/Schemes.hpp"
 
@@ -23,9 +24,11 @@ struct DensityParams {
 // Fourtakas et al. (2019): the hydrostatic part rho0 g.x_ji/c0^2 is removed from
 // rho_j - rho_i, so a still tank is not diffused (check C1).
 template <int D, class K, DensityDiffusion Diff>
-void continuityRate(ParticleSet<D>& liq, const NeighbourList<D>& liqPairs, const ParticleSet<D>& wall,
+void continuityRate(ParticleSet<D>& liq, const VerletList<D>& liqPairs, const ParticleSet<D>& wall,
                     const std::vector<Real>& wallVolume, const CellList<D>& wallCells, const K& kernel,
-                    const DensityParams<D>& prm) {
+                    const DensityParams<D>& prm, PairFactors& f) {
+    f.fill(liq, false);
+    const std::vector<Real>& V = f.volume;
     const Real R = kernel.radius();
     const Real diffCoef = prm.delta * prm.h * prm.c0;
     const Real hydro = prm.rho0 / (prm.c0 * prm.c0);
@@ -37,7 +40,7 @@ void continuityRate(ParticleSet<D>& liq, const NeighbourList<D>& liqPairs, const
         Real div = 0, diff = 0;
         liqPairs.forEach(i, liq.x, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
             const Real F = kernel.F(std::sqrt(r2));
-            const Real Vj = liq.m[j] / liq.rho[j];
+            const Real Vj = V[j];
             div += Vj * (vi - liq.v[j]).dot(xij) * F;
             if constexpr (Diff != DensityDiffusion::none) {
                 Real drho = liq.rho[j] - rhoi;
@@ -57,7 +60,7 @@ void continuityRate(ParticleSet<D>& liq, const NeighbourList<D>& liqPairs, const
 // rho_i = sum_j m_j W_ij over liquid and wall particles (Adami et al. 2012);
 // a wall particle counts as liquid at rest density in its volume.
 template <int D, class K>
-void summationDensity(ParticleSet<D>& liq, const NeighbourList<D>& liqPairs, const ParticleSet<D>& wall,
+void summationDensity(ParticleSet<D>& liq, const VerletList<D>& liqPairs, const ParticleSet<D>& wall,
                       const CellList<D>& wallCells, const K& kernel) {
     const Real R = kernel.radius();
     const long N = static_cast<long>(liq.size());

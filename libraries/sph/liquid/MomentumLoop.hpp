@@ -3,7 +3,8 @@
 // Morris et al. (1997) laminar viscosity, optional Monaghan artificial
 // viscosity, and gravity. Walls enter with their Adami pressure and ghost velocity.
 #include "sph/neighbours/CellList.hpp"
-#include "sph/neighbours/NeighbourList.hpp"
+#include "sph/liquid/PairFactors.hpp"
+#include "sph/neighbours/VerletList.hpp"
 #include "sph/particles/ParticleSet.hpp"
 #include "sph/solver/Schemes.hpp"
 
@@ -19,9 +20,9 @@ struct MomentumParams {
 };
 
 template <int D, class K, Viscosity Visc>
-void liquidAcceleration(ParticleSet<D>& liq, const NeighbourList<D>& liqPairs, const ParticleSet<D>& wall,
+void liquidAcceleration(ParticleSet<D>& liq, const VerletList<D>& liqPairs, const ParticleSet<D>& wall,
                         const std::vector<Real>& wallVolume, const CellList<D>& wallCells, const K& kernel,
-                        const MomentumParams<D>& prm) {
+                        const MomentumParams<D>& prm, PairFactors& f) {
     constexpr bool laminar = Visc != Viscosity::artificial;
     constexpr bool artificial = Visc != Viscosity::laminar;
     const Real R = kernel.radius();
@@ -29,20 +30,24 @@ void liquidAcceleration(ParticleSet<D>& liq, const NeighbourList<D>& liqPairs, c
     const Real twoMu = 2 * prm.mu;
     const Real ah = prm.alpha * prm.h * prm.c0;
     const long N = static_cast<long>(liq.size());
+    f.fill(liq, true);
+    const std::vector<Real>&V = f.volume, &P = f.pOverRho2;
 
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < N; ++i) {
         const Vec<D> xi = liq.x[i], vi = liq.v[i];
         const Real rhoi = liq.rho[i];
-        const Real pi = liq.p[i] / (rhoi * rhoi);
+        const Real pi = P[i];
+        const Real viscI = twoMu / rhoi;
         Vec<D> acc = prm.g;
-        auto pair = [&](Real mj, Real pj, Real rhoj, const Vec<D>& vj, const Vec<D>& xij, Real r2) {
+        // Vj = mj/rhoj and Pj = pj/rhoj^2, precomputed per particle.
+        auto pair = [&](Real mj, Real Pj, Real Vj, Real rhoj, const Vec<D>& vj, const Vec<D>& xij, Real r2) {
             const Real F = kernel.F(std::sqrt(r2));
             // Momentum-conserving form: -m_j (p_i/rho_i^2 + p_j/rho_j^2) grad W.
-            const Real s = -mj * (pi + pj / (rhoj * rhoj));
+            const Real s = -mj * (pi + Pj);
             const Vec<D> vij = vi - vj;
             acc += (s * F) * xij;
-            if constexpr (laminar) acc += (mj * twoMu / (rhoi * rhoj) * r2 * F / (r2 + eta2)) * vij;
+            if constexpr (laminar) acc += (viscI * Vj * r2 * F / (r2 + eta2)) * vij;
             if constexpr (artificial) {
                 const Real vx = vij.dot(xij);
                 if (vx < 0) {
@@ -53,13 +58,14 @@ void liquidAcceleration(ParticleSet<D>& liq, const NeighbourList<D>& liqPairs, c
             }
         };
         liqPairs.forEach(i, liq.x, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
-            pair(liq.m[j], liq.p[j], liq.rho[j], liq.v[j], xij, r2);
+            pair(liq.m[j], P[j], V[j], liq.rho[j], liq.v[j], xij, r2);
         });
         wallCells.forNeighbours(xi, wall.x, R, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
             // A wall particle's fixed volume carries its extrapolated density
             // (m = rho_w V_w); a fixed mass would leave a volume gap at the wall
             // and a spurious force of order p/rho per unit length.
-            pair(wall.rho[j] * wallVolume[j], wall.p[j], wall.rho[j], wall.vb[j], xij, r2);
+            const Real rhoj = wall.rho[j];
+            pair(rhoj * wallVolume[j], wall.p[j] / (rhoj * rhoj), wallVolume[j], rhoj, wall.vb[j], xij, r2);
         });
         liq.a[i] = acc;
     }

@@ -25,13 +25,113 @@ public:
     // The same with a radius per particle, radiusOf(i) (per-particle smoothing lengths).
     template <class RadiusOf>
     void build(const std::vector<Vec<D>>& x, const CellList<D>& cells, RadiusOf&& radiusOf) {
+        fill<true>(x, x, cells, radiusOf);
+    }
+
+    // Neighbours among `targets` (the set `cells` was built on) of each point of
+    // `queries` within r: a list across two sets, e.g. walls and liquid.
+    void buildCross(const std::vector<Vec<D>>& queries, const std::vector<Vec<D>>& targets, const CellList<D>& cells, Real r) {
+        fill<false>(queries, targets, cells, [r](std::size_t) { return r; });
+    }
+
+    // Puts each particle's neighbours in index order, so that sums over them do
+    // not depend on the cell traversal (VerletList: results independent of when
+    // the list was built). Insertion sort: after a cell-order sort of the
+    // particles the lists are nearly sorted already.
+    void sortByIndex() {
+        const long N = long(count_.size());
+#pragma omp parallel for schedule(static)
+        for (long i = 0; i < N; ++i) {
+            std::uint32_t* j = &j_[std::size_t(i) * (cap_ + 1)];
+            std::uint8_t* im = &image_[std::size_t(i) * (cap_ + 1)];
+            for (std::uint32_t a = 1, n = count_[i]; a < n; ++a) {
+                const std::uint32_t jv = j[a];
+                const std::uint8_t iv = im[a];
+                std::uint32_t b = a;
+                for (; b > 0 && j[b - 1] > jv; --b) { j[b] = j[b - 1]; im[b] = im[b - 1]; }
+                j[b] = jv;
+                im[b] = iv;
+            }
+        }
+    }
+
+    // The pairs of `wide` (built on the same positions for a larger radius) that
+    // are now closer than r, in wide's order: a Verlet list's exact pairs of this step.
+    void selectWithin(const NeighbourList& wide, const std::vector<Vec<D>>& xq, const std::vector<Vec<D>>& x, Real r) {
+        periodic_ = wide.periodic_;
+        period_ = wide.period_;
+        cap_ = wide.cap_;
+        const std::size_t N = wide.count_.size();
+        count_.resize(N);
+        j_.resize(wide.j_.size());
+        image_.resize(periodic_ ? wide.image_.size() : 0);
+        const Real r2max = r * r;
+        const long n = long(N);
+#pragma omp parallel for schedule(static)
+        for (long i = 0; i < n; ++i) {
+            const std::size_t base = std::size_t(i) * (cap_ + 1);
+            const std::uint32_t* wj = &wide.j_[base];
+            std::uint32_t* oj = &j_[base];
+            std::uint32_t c = 0;
+            const std::uint32_t n = wide.count_[i];
+            if (!periodic_) {  // images are all zero: no image to copy
+                const Vec<D> xi = xq[i];
+                for (std::uint32_t k = 0; k < n; ++k) {
+                    const std::uint32_t j = wj[k];
+                    oj[c] = j;  // branch-free: written always, kept if within r
+                    c += std::uint32_t((xi - x[j]).squaredNorm() < r2max);
+                }
+            } else {
+                std::uint8_t* oi = &image_[base];
+                const std::uint8_t* wi = &wide.image_[base];
+                wide.forEach(std::size_t(i), xq, x, [&, k = std::uint32_t(0)](std::uint32_t j, const Vec<D>&, Real r2) mutable {
+                    oj[c] = j;
+                    oi[c] = wi[k++];
+                    c += std::uint32_t(r2 < r2max);
+                });
+            }
+            count_[i] = c;
+        }
+    }
+
+    std::size_t size() const { return count_.size(); }
+    std::uint32_t count(std::size_t i) const { return count_[i]; }
+
+    // Calls f(j, xij, r2) for every listed neighbour of i (no distance test left).
+    template <class F>
+    void forEach(std::size_t i, const std::vector<Vec<D>>& x, F&& f) const { forEach(i, x, x, std::forward<F>(f)); }
+
+    // The same for a list across two sets (buildCross): xij = queries[i] - targets[j].
+    template <class F>
+    void forEach(std::size_t i, const std::vector<Vec<D>>& queries, const std::vector<Vec<D>>& x, F&& f) const {
+        const std::size_t base = i * (cap_ + 1);
+        const Vec<D> xi = queries[i];
+        const std::uint32_t n = count_[i];
+        if (!periodic_) {  // no image shift to decode: the common, walled case
+            for (std::uint32_t k = 0; k < n; ++k) {
+                const std::uint32_t j = j_[base + k];
+                const Vec<D> xij = xi - x[j];
+                f(j, xij, xij.squaredNorm());
+            }
+            return;
+        }
+        for (std::uint32_t k = 0; k < n; ++k) {
+            const std::uint32_t j = j_[base + k];
+            const Vec<D> xij = xi - x[j] - shift(image_[base + k]);
+            f(j, xij, xij.squaredNorm());
+        }
+    }
+
+private:
+    template <bool Self, class RadiusOf>
+    void fill(const std::vector<Vec<D>>& xq, const std::vector<Vec<D>>& x, const CellList<D>& cells, RadiusOf&& radiusOf) {
         const Box<D>& box = cells.box();
         periodic_ = false;
         for (int d = 0; d < D; ++d) {
             period_[d] = box.periodic[d] ? box.hi[d] - box.lo[d] : 0;
             periodic_ = periodic_ || box.periodic[d];
         }
-        const std::size_t N = x.size();
+        const std::size_t N = xq.size();
         count_.assign(N, 0);
         for (;;) {
             j_.resize(N * (cap_ + 1));  // one spare slot per particle for the branch-free append
@@ -44,11 +144,12 @@ public:
                 const Real r = radiusOf(std::size_t(i)), r2max = r * r;
                 // Branch-free append: every candidate is written, the count
                 // advances only for a neighbour (the slot past the end is spare).
-                cells.forCandidates(x[i], x, r, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
+                cells.forCandidates(xq[i], x, r, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
                     const std::uint32_t slot = std::min(c, cap_);
                     j_[base + slot] = j;
-                    image_[base + slot] = periodic_ ? imageCode(x[i] - x[j] - xij) : std::uint8_t(zeroImage);
-                    c += std::uint32_t((r2 < r2max) & (j != std::uint32_t(i)));
+                    image_[base + slot] = periodic_ ? imageCode(xq[i] - x[j] - xij) : std::uint8_t(zeroImage);
+                    if constexpr (Self) c += std::uint32_t((r2 < r2max) & (j != std::uint32_t(i)));
+                    else c += std::uint32_t(r2 < r2max);
                 });
                 count_[i] = c;
                 if (c > cap_) ++overflow;
@@ -58,19 +159,6 @@ public:
         }
     }
 
-    // Calls f(j, xij, r2) for every listed neighbour of i (no distance test left).
-    template <class F>
-    void forEach(std::size_t i, const std::vector<Vec<D>>& x, F&& f) const {
-        const std::size_t base = i * (cap_ + 1);
-        const Vec<D> xi = x[i];
-        for (std::uint32_t k = 0, n = count_[i]; k < n; ++k) {
-            const std::uint32_t j = j_[base + k];
-            const Vec<D> xij = xi - x[j] - shift(image_[base + k]);
-            f(j, xij, xij.squaredNorm());
-        }
-    }
-
-private:
     // Images are -1, 0, +1 periods per axis (the support is shorter than the box
     // on periodic axes in every case the solvers accept), coded base 3.
     std::uint8_t imageCode(const Vec<D>& s) const {

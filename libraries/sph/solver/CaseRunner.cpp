@@ -378,6 +378,7 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
     std::cout << "    " << std::left << std::setw(20) << "other" << std::right << std::fixed << std::setprecision(2) << std::setw(10)
               << wall - accounted << " s\n" << std::defaultfloat
               << "Steps " << long(steps) << ", particle-steps/s " << (wall > 0 ? steps * double(p.liquid.size()) / wall : 0) << "\n"
+              << model->statistics()
               << "Peak memory " << std::fixed << std::setprecision(1) << peakMemoryMiB() << " MiB (" << std::setprecision(0)
               << peakMemoryMiB() * 1048576.0 / double(std::max<std::size_t>(1, p.total())) << " bytes per particle)\n\n" << std::defaultfloat
               << "ExecutionTime = " << std::fixed << std::setprecision(2) << double(std::clock() - cpuStart) / CLOCKS_PER_SEC

@@ -18,7 +18,8 @@ class LiquidModel : public StepModel<D> {
 public:
     LiquidModel(const Schemes& s, const LiquidProperties& lp, const Vec<D>& g, const Box<D>& box, Real dp)
         : s_(s), lp_(lp), g_(g), box_(box), dp_(dp), kernel_(s.hCoeff * dp) {
-        liqCells_.setGrid(box_, kernel_.radius());
+        orderCells_.setGrid(box_, kernel_.radius());
+        liqPairs_.setGrid(box_, kernel_.radius(), s.neighbourSkin * kernel_.radius());
         wallCells_.setGrid(box_, kernel_.radius());
         dens_ = {s.delta, kernel_.h(), lp.eos.c0, lp.eos.rho0, g};
         mom_ = {lp.mu, s.alpha, lp.eos.c0, kernel_.h(), g};
@@ -31,21 +32,25 @@ public:
     Real rho0() const override { return lp_.eos.rho0; }
     Vec<D> gravity() const override { return g_; }
     const Box<D>& domain() const override { return box_; }
+    std::string statistics() const override {
+        std::ostringstream o;
+        o << "Neighbour list: " << liqPairs_.builds() << " builds (skin " << s_.neighbourSkin << " of the support)\n";
+        return o.str();
+    }
 
     void initialise(Particles<D>& p, bool freshStart) override {
         wallCells_.build(p.wall.x);  // walls are fixed: their cells are built once
         wallVolume_.resize(p.wall.size());
         for (std::size_t w = 0; w < p.wall.size(); ++w) wallVolume_[w] = p.wall.m[w] / lp_.eos.rho0;
-        liqCells_.build(p.liquid.x);
-        liqPairs_.build(p.liquid.x, liqCells_, kernel_.radius());
+        updateLists(p, true);
         if (freshStart) {
             if (s_.density == DensityMethod::summation) summationDensity<D, K>(p.liquid, liqPairs_, p.wall, wallCells_, kernel_);
             pressures(p);
-            adamiWallState<D, K>(p.wall, p.liquid, liqCells_, kernel_, lp_.eos, g_);
+            adamiWallState<D, K>(p.wall, p.liquid, wallLiquid_, nearWalls_, nearWallX_, kernel_, lp_.eos, g_);
             forces(p);
         } else {
             // Wall ghost velocities are not stored; the rest of the state is.
-            adamiWallState<D, K>(p.wall, p.liquid, liqCells_, kernel_, lp_.eos, g_);
+            adamiWallState<D, K>(p.wall, p.liquid, wallLiquid_, nearWalls_, nearWallX_, kernel_, lp_.eos, g_);
         }
     }
 
@@ -63,13 +68,13 @@ public:
         }
         {
             typename Timers::Scope t(this->timers_, "neighbour search");
-            liqCells_.build(L.x);
-            if (s_.reorderInterval > 0 && index % s_.reorderInterval == 0) {
-                // Cell order keeps neighbours close in memory.
-                L.permute(liqCells_.order());
-                liqCells_.build(L.x);
+            const bool reorder = s_.reorderInterval > 0 && index % s_.reorderInterval == 0;
+            // Cell order keeps neighbours close in memory; new indices need new lists.
+            if (reorder) {
+                orderCells_.build(L.x);  // its grid does not depend on the skin, so neither does the numbering
+                L.permute(orderCells_.order());
             }
-            liqPairs_.build(L.x, liqCells_, kernel_.radius());
+            updateLists(p, reorder);
         }
         {
             typename Timers::Scope t(this->timers_, "density");
@@ -85,7 +90,7 @@ public:
         }
         {
             typename Timers::Scope t(this->timers_, "walls");
-            adamiWallState<D, K>(p.wall, L, liqCells_, kernel_, lp_.eos, g_);
+            adamiWallState<D, K>(p.wall, L, wallLiquid_, nearWalls_, nearWallX_, kernel_, lp_.eos, g_);
         }
         {
             typename Timers::Scope t(this->timers_, "forces");
@@ -101,6 +106,26 @@ public:
     }
 
 private:
+    // The liquid pairs and the wall-liquid pairs are built together, for the
+    // same radius (support + skin), so both stay valid while the liquid list is.
+    // Only the wall particles with liquid in reach get a row: most of a tank's
+    // walls are dry, and a row costs a neighbour list's stride of memory.
+    void updateLists(Particles<D>& p, bool force) {
+        if (!liqPairs_.update(p.liquid.x, force)) return;
+        const Real r = liqPairs_.radius(), r2max = r * r;
+        nearWalls_.clear();
+        nearWallX_.clear();
+        for (std::size_t w = 0; w < p.wall.size(); ++w) {
+            bool near = false;
+            liqPairs_.cells().forCandidates(p.wall.x[w], p.liquid.x, r, [&](std::uint32_t, const Vec<D>&, Real r2) { near = near || r2 < r2max; });
+            if (!near) continue;
+            nearWalls_.push_back(std::uint32_t(w));
+            nearWallX_.push_back(p.wall.x[w]);
+        }
+        wallLiquid_.buildCross(nearWallX_, p.liquid.x, liqPairs_.cells(), r);
+        wallLiquid_.sortByIndex();
+    }
+
     void kickDrift(ParticleSet<D>& L, Real dt, StepReport<D>& rep) {
         const long N = static_cast<long>(L.size());
         const Real hdt = Real(0.5) * dt;
@@ -125,17 +150,17 @@ private:
 
     void continuityDispatch(Particles<D>& p) {
         switch (s_.diffusion) {
-            case DensityDiffusion::none: continuityRate<D, K, DensityDiffusion::none>(p.liquid, liqPairs_, p.wall, wallVolume_, wallCells_, kernel_, dens_); break;
-            case DensityDiffusion::Molteni: continuityRate<D, K, DensityDiffusion::Molteni>(p.liquid, liqPairs_, p.wall, wallVolume_, wallCells_, kernel_, dens_); break;
-            case DensityDiffusion::Fourtakas: continuityRate<D, K, DensityDiffusion::Fourtakas>(p.liquid, liqPairs_, p.wall, wallVolume_, wallCells_, kernel_, dens_); break;
+            case DensityDiffusion::none: continuityRate<D, K, DensityDiffusion::none>(p.liquid, liqPairs_, p.wall, wallVolume_, wallCells_, kernel_, dens_, factors_); break;
+            case DensityDiffusion::Molteni: continuityRate<D, K, DensityDiffusion::Molteni>(p.liquid, liqPairs_, p.wall, wallVolume_, wallCells_, kernel_, dens_, factors_); break;
+            case DensityDiffusion::Fourtakas: continuityRate<D, K, DensityDiffusion::Fourtakas>(p.liquid, liqPairs_, p.wall, wallVolume_, wallCells_, kernel_, dens_, factors_); break;
         }
     }
 
     void forces(Particles<D>& p) {
         switch (s_.viscosity) {
-            case Viscosity::laminar: liquidAcceleration<D, K, Viscosity::laminar>(p.liquid, liqPairs_, p.wall, wallVolume_, wallCells_, kernel_, mom_); break;
-            case Viscosity::artificial: liquidAcceleration<D, K, Viscosity::artificial>(p.liquid, liqPairs_, p.wall, wallVolume_, wallCells_, kernel_, mom_); break;
-            case Viscosity::laminarArtificial: liquidAcceleration<D, K, Viscosity::laminarArtificial>(p.liquid, liqPairs_, p.wall, wallVolume_, wallCells_, kernel_, mom_); break;
+            case Viscosity::laminar: liquidAcceleration<D, K, Viscosity::laminar>(p.liquid, liqPairs_, p.wall, wallVolume_, wallCells_, kernel_, mom_, factors_); break;
+            case Viscosity::artificial: liquidAcceleration<D, K, Viscosity::artificial>(p.liquid, liqPairs_, p.wall, wallVolume_, wallCells_, kernel_, mom_, factors_); break;
+            case Viscosity::laminarArtificial: liquidAcceleration<D, K, Viscosity::laminarArtificial>(p.liquid, liqPairs_, p.wall, wallVolume_, wallCells_, kernel_, mom_, factors_); break;
         }
     }
 
@@ -146,11 +171,15 @@ private:
     Real dp_;
     K kernel_;
     Real maxCo_ = 0.25;
-    CellList<D> liqCells_, wallCells_;
-    NeighbourList<D> liqPairs_;  // liquid-liquid pairs of this step, shared by the loops
+    CellList<D> wallCells_, orderCells_;
+    NeighbourList<D> wallLiquid_;  // the liquid near each of nearWalls_, for the Adami wall state
+    std::vector<std::uint32_t> nearWalls_;
+    std::vector<Vec<D>> nearWallX_;
+    VerletList<D> liqPairs_;  // liquid-liquid pairs, shared by the loops and kept for several steps
     std::vector<Real> wallVolume_;  // m/rho0: the lattice volume of each wall particle
     DensityParams<D> dens_;
     MomentumParams<D> mom_;
+    PairFactors factors_;  // per-particle m/rho and p/rho^2 for the pair loops
 };
 
 }  // namespace sph

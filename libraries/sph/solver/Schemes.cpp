@@ -8,7 +8,7 @@ namespace sph {
 
 Schemes Schemes::read(const Dictionary& d, const std::vector<std::string>& kernelNames) {
     d.checkKeys({"kernel", "smoothingLength", "densityMethod", "densityDiffusion", "viscosity", "wallModel",
-                 "integrator", "timeStep", "reorderInterval", "pressureGradient"});
+                 "integrator", "timeStep", "reorderInterval", "neighbourSkin", "pressureGradient"});
     Schemes s;
     s.kernel = d.getWord("kernel", kernelNames);
     s.hCoeff = d.found("smoothingLength") ? d.getInRange("smoothingLength", 0.5, 4.0) : 1.5;
@@ -41,6 +41,8 @@ Schemes Schemes::read(const Dictionary& d, const std::vector<std::string>& kerne
     }
     s.reorderInterval = d.getOrDefault<int>("reorderInterval", 20);
     if (s.reorderInterval < 0) d.fail("reorderInterval", "must be >= 0 (0 never reorders)");
+    // The list is kept while no particle has moved half the skin; 0 rebuilds every step.
+    if (d.found("neighbourSkin")) s.neighbourSkin = d.getInRange("neighbourSkin", 0, 1);
     return s;
 }
 
@@ -53,7 +55,7 @@ std::string Schemes::summary() const {
     if (density == DensityMethod::continuity) o << " + diffusion " << dd << " (delta " << delta << ")";
     o << ", viscosity " << vi;
     if (viscosity != Viscosity::laminar) o << " alpha " << alpha;
-    o << ", walls " << wallModel << ", integrator " << integrator;
+    o << ", walls " << wallModel << ", integrator " << integrator << ", neighbour skin " << neighbourSkin;
     return o.str();
 }
 

@@ -30,6 +30,7 @@ struct Schemes {
     Real viscousFactor = 0.125;            // dt <= viscousFactor h^2/nu
     Real forceFactor = 0.25;               // dt <= forceFactor sqrt(h/|a|max)
     int reorderInterval = 20;              // steps between cell-order sorts of the moving particles
+    Real neighbourSkin = 0.1;              // Verlet skin of the liquid's neighbour list, a fraction of the support
 
     static Schemes read(const Dictionary& d, const std::vector<std::string>& kernelNames);
     std::string summary() const;

@@ -95,6 +95,8 @@ public:
     virtual Real rho0() const = 0;
     virtual Vec<D> gravity() const = 0;
     virtual const Box<D>& domain() const = 0;
+    // Lines for the end-of-run report (e.g. how often the neighbour list was built).
+    virtual std::string statistics() const { return {}; }
 
     Timers& timers() { return timers_; }
 

@@ -1,0 +1,73 @@
+#pragma once
+// Neighbour list with a skin (Verlet 1967): built for the radius r + skin and
+// reused until some particle has moved half the skin since the build, so every
+// pair now closer than r is still listed. Each step the pairs now within r are
+// selected from it, a cheap pass over the list instead of a cell search.
+//
+// Each particle's neighbours are kept in index order, so the sums do not depend
+// on when the list was built: the results are the same, bit for bit, for any
+// skin (skin 0 rebuilds every step), and a restart reproduces a run that did not stop.
+#include "sph/neighbours/NeighbourList.hpp"
+
+#include <algorithm>
+
+namespace sph {
+
+template <int D>
+class VerletList {
+public:
+    // The list radius r plus the skin (a length); the list keeps its own cells,
+    // sized to that radius and built only when the list is.
+    void setGrid(const Box<D>& box, Real r, Real skin) {
+        r_ = r;
+        skin_ = skin;
+        cells_.setGrid(box, r + skin);
+    }
+    Real skin() const { return skin_; }
+
+    // Makes the list valid for positions x: rebuilds it when forced (the
+    // particles were renumbered) or when the largest displacement since the
+    // last build exceeds skin/2. Returns true if it rebuilt.
+    bool update(const std::vector<Vec<D>>& x, bool force) {
+        const bool rebuild = force || x.size() != x0_.size() || maxDisplacement2(x) * 4 > skin_ * skin_;
+        if (rebuild) {
+            cells_.build(x);
+            wide_.build(x, cells_, r_ + skin_);
+            wide_.sortByIndex();
+            x0_ = x;  // a wrap across a periodic face shows as a displacement of a period: rebuilt next step
+            ++builds_;
+        }
+        // The pair loops get this step's exact pairs: no kernel evaluations wasted on the skin.
+        if (skin_ > 0) exact_.selectWithin(wide_, x, x, r_);
+        return rebuild;
+    }
+
+    // The cells of the last build (cell size r + skin), for lists of other sets against these particles.
+    const CellList<D>& cells() const { return cells_; }
+    Real radius() const { return r_ + skin_; }
+
+    template <class F>
+    void forEach(std::size_t i, const std::vector<Vec<D>>& x, F&& f) const {
+        (skin_ > 0 ? exact_ : wide_).forEach(i, x, std::forward<F>(f));
+    }
+
+    long builds() const { return builds_; }
+
+private:
+    Real maxDisplacement2(const std::vector<Vec<D>>& x) const {
+        const long N = long(x.size());
+        Real m = 0;
+#pragma omp parallel for schedule(static) reduction(max : m)
+        for (long i = 0; i < N; ++i) m = std::max(m, (x[i] - x0_[i]).squaredNorm());
+        return m;
+    }
+
+    CellList<D> cells_;
+    NeighbourList<D> wide_;   // pairs within r + skin at the last build
+    NeighbourList<D> exact_;  // pairs within r now
+    std::vector<Vec<D>> x0_;  // positions at the last build
+    Real skin_ = 0, r_ = 0;
+    long builds_ = 0;
+};
+
+}  // namespace sph
