@@ -10,6 +10,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <regex>
+
 using namespace sph;
 using namespace sph::test;
 using Catch::Matchers::Contains;
@@ -107,11 +109,13 @@ struct AbsorptionResult {
     Real minSpacing = 1e9; // closest pair of liquid particles / dp
     bool finite = true;
     std::string log;
+    std::string liquidFile;  // the end time folder's liquid file, byte for byte
 };
 
 // 40 mm of dry sand (n 0.485, K 5.5e-5 m/s) under 30 mm of water, periodic slice
 // 10 particles wide at dp 2 mm, run for `endTime`.
-AbsorptionResult absorption(const std::string& permeability, const std::string& suction, Real endTime) {
+AbsorptionResult absorption(const std::string& permeability, const std::string& suction, Real endTime,
+                            const std::string& extraSchemes = "") {
     TempDir c("absorption");
     const Real dp = 0.002, W = 0.02, Hs = 0.04;
     c.write("system/fillDict", header("fillDict") + "dimension 2;\ndp 0.002;\nregions\n{\n"
@@ -127,7 +131,7 @@ AbsorptionResult absorption(const std::string& permeability, const std::string& 
     text.replace(text.find("liquidSph"), 9, "soilWaterSph");
     c.write("system/controlDict", text);
     c.write("system/sphSchemes", header("sphSchemes") + "kernel WendlandC2;\ndensityDiffusion { type Fourtakas; delta 0.1; }\n"
-                                 "viscosity { type laminarArtificial; alpha 0.02; }\npressureGradient volume;\n");
+                                 "viscosity { type laminarArtificial; alpha 0.02; }\npressureGradient volume;\n" + extraSchemes);
     c.write("constant/liquidProperties", liquidProperties(1000, 1e-3, 10));
     c.write("constant/g", gravity(0, -9.81));
     c.write("constant/domain", header("domain") + "min (0 -0.006);\nmax (0.02 0.1);\nperiodic (x);\n");
@@ -144,6 +148,7 @@ AbsorptionResult absorption(const std::string& permeability, const std::string& 
     std::ostringstream t;
     t << endTime;
     readTimeFolder<2>((c / t.str()).string(), p);
+    r.liquidFile = c.read(t.str() + "/liquid");
     Real lowest = 1;
     const auto& L = p.liquid;
     for (std::size_t i = 0; i < L.size(); ++i) {
@@ -179,6 +184,22 @@ TEST_CASE("water absorption into dry sand: the front advances, suction speeds it
     CHECK(none.frontDepth > 0.5 * 0.002);
     CHECK(hazen.frontDepth > 1.5 * none.frontDepth);
     CHECK(phase.frontDepth < 0.9 * hazen.frontDepth);
+}
+
+TEST_CASE("soilWaterSph: the neighbour-list skin does not change the result", "[soil][unsaturated]") {
+    // Periodic slice (wraps force rebuilds), adaptive h (the default), suction: the
+    // list kept for several steps gives the same bytes as one rebuilt every step.
+    const auto rebuilt = absorption("absolute", "Hazen", 0.1, "neighbourSkin 0;\n");
+    const auto kept = absorption("absolute", "Hazen", 0.1, "neighbourSkin 0.2;\n");
+    REQUIRE(rebuilt.exitCode == 0);
+    REQUIRE(kept.exitCode == 0);
+    REQUIRE(!rebuilt.liquidFile.empty());
+    CHECK(rebuilt.liquidFile == kept.liquidFile);
+    std::smatch m0, m1;
+    REQUIRE(std::regex_search(rebuilt.log, m0, std::regex(R"(Steps (\d+),[^\n]*\nNeighbour list: (\d+) builds)")));
+    REQUIRE(std::regex_search(kept.log, m1, std::regex(R"(Steps (\d+),[^\n]*\nNeighbour list: (\d+) builds)")));
+    CHECK(std::stol(m0[2]) > std::stol(m0[1]));      // skin 0: every step
+    CHECK(3 * std::stol(m1[2]) < std::stol(m1[1]));  // skin 0.2: kept for several steps
 }
 
 TEST_CASE("falling-head regression: K from the standpipe level within 5 % at n = 0.5 (check C3)", "[soil][physics][fallingHead]") {

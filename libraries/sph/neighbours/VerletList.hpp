@@ -10,6 +10,7 @@
 #include "sph/neighbours/NeighbourList.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace sph {
 
@@ -46,9 +47,41 @@ public:
     const CellList<D>& cells() const { return cells_; }
     Real radius() const { return r_ + skin_; }
 
+    // Per-particle radii (adaptive h; the cells then sized for the base radius
+    // plus the skin, see setGrid): lists each i's neighbours within radiusOf(i)
+    // + skin at the build. The list holds while 2 max|dx| + max_i (radius_i now
+    // - radius_i at the build) <= skin. The pairs are not selected: the loops
+    // test each pair's own support.
+    template <class RadiusOf>
+    bool update(const std::vector<Vec<D>>& x, RadiusOf&& radiusOf, bool force) {
+        const long N = long(x.size());
+        bool rebuild = force || x.size() != x0_.size();
+        if (!rebuild) {
+            Real d2 = 0, grow = 0;
+#pragma omp parallel for schedule(static) reduction(max : d2, grow)
+            for (long i = 0; i < N; ++i) {
+                d2 = std::max(d2, (x[i] - x0_[i]).squaredNorm());
+                grow = std::max(grow, radiusOf(std::size_t(i)) - radius0_[i]);
+            }
+            rebuild = 2 * std::sqrt(d2) + grow > skin_;
+        }
+        perParticle_ = true;
+        if (!rebuild) return false;
+        radius0_.resize(N);
+#pragma omp parallel for schedule(static)
+        for (long i = 0; i < N; ++i) radius0_[i] = radiusOf(std::size_t(i));
+        cells_.build(x);
+        const Real skin = skin_;
+        wide_.build(x, cells_, [&](std::size_t i) { return radius0_[i] + skin; });
+        wide_.sortByIndex();
+        x0_ = x;
+        ++builds_;
+        return true;
+    }
+
     template <class F>
     void forEach(std::size_t i, const std::vector<Vec<D>>& x, F&& f) const {
-        (skin_ > 0 ? exact_ : wide_).forEach(i, x, std::forward<F>(f));
+        (skin_ > 0 && !perParticle_ ? exact_ : wide_).forEach(i, x, std::forward<F>(f));
     }
 
     long builds() const { return builds_; }
@@ -66,7 +99,9 @@ private:
     NeighbourList<D> wide_;   // pairs within r + skin at the last build
     NeighbourList<D> exact_;  // pairs within r now
     std::vector<Vec<D>> x0_;  // positions at the last build
+    std::vector<Real> radius0_;  // per-particle radii at the last build
     Real skin_ = 0, r_ = 0;
+    bool perParticle_ = false;
     long builds_ = 0;
 };
 

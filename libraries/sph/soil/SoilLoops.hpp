@@ -8,7 +8,7 @@
 // rho/nEff the intrinsic density that enters the EOS.
 #include "sph/liquid/TaitEOS.hpp"
 #include "sph/neighbours/CellList.hpp"
-#include "sph/neighbours/NeighbourList.hpp"
+#include "sph/neighbours/VerletList.hpp"
 #include "sph/particles/ParticleSet.hpp"
 #include "sph/solver/Schemes.hpp"
 
@@ -65,16 +65,17 @@ void porosityAndDrag(const ParticleSet<D>& liq, LiquidWork<D>& w, const Particle
     for (long i = 0; i < N; ++i) {
         const Real hi = w.h[i];
         const Real hij = Real(0.5) * (hi + hSolid);
+        const K kernel(hij);  // one h for all of i's solid and wall pairs: no per-pair normalisation
         Real phi = 0, gk = 0, bulk = 0;
         solidCells.forNeighbours(liq.x[i], solid.x, K::supportFactor * hij, [&](std::uint32_t j, const Vec<D>&, Real r2) {
-            const Real W = K::W(std::sqrt(r2), hij);
+            const Real W = kernel.W(std::sqrt(r2));
             phi += sc.trueVolume[j] * W;
             bulk += sc.bulkVolume[j] * W;
             gk += sc.bulkVolume[j] * sc.gOverK[j] * W;
         });
         Real cover = 0;
         wallCells.forNeighbours(liq.x[i], wall.x, K::supportFactor * hij, [&](std::uint32_t j, const Vec<D>&, Real r2) {
-            cover += wallVolume[j] * K::W(std::sqrt(r2), hij);
+            cover += wallVolume[j] * kernel.W(std::sqrt(r2));
         });
         w.wallOpen[i] = std::max(Real(0.25), 1 - cover);
         const Real open = std::max(w.wallOpen[i], bulk);
@@ -90,7 +91,7 @@ void porosityAndDrag(const ParticleSet<D>& liq, LiquidWork<D>& w, const Particle
 // Volumetric water content theta_i = sum_L (m_j/rho0) W_ij (MODEL.md §6), over the
 // part of the support that walls leave open (theta = n in saturated soil next to a wall too).
 template <int D, class K>
-void waterContent(const ParticleSet<D>& liq, LiquidWork<D>& w, const NeighbourList<D>& liqList, Real rho0) {
+void waterContent(const ParticleSet<D>& liq, LiquidWork<D>& w, const VerletList<D>& liqList, Real rho0) {
     const long N = static_cast<long>(liq.size());
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < N; ++i) {
@@ -117,7 +118,7 @@ struct SoilDensityParams {
 // intrinsic density rho/nEff (diffusing the bulk density would smear the jump
 // of n at the soil surface). Fourtakas hydrostatic correction when Diff says so.
 template <int D, class K, DensityDiffusion Diff>
-void soilContinuity(ParticleSet<D>& liq, const LiquidWork<D>& w, const NeighbourList<D>& liqList,
+void soilContinuity(ParticleSet<D>& liq, const LiquidWork<D>& w, const VerletList<D>& liqList,
                     const ParticleSet<D>& wall, const std::vector<Real>& wallVolume, const CellList<D>& wallCells,
                     Real hWall, const SoilDensityParams<D>& prm) {
     const Real hydro = prm.rho0 / (prm.c0 * prm.c0);
@@ -201,7 +202,7 @@ struct SoilMomentumParams {
 // soil is never in more tension than the dry soil's suction (beyond it air
 // enters the pores), which keeps liquid particles from attracting (clumping).
 template <int D, class K, PressureForm Form, Viscosity Visc, bool Pull = false>
-void soilAcceleration(ParticleSet<D>& liq, const LiquidWork<D>& w, const NeighbourList<D>& liqList,
+void soilAcceleration(ParticleSet<D>& liq, const LiquidWork<D>& w, const VerletList<D>& liqList,
                       const ParticleSet<D>& wall, const std::vector<Real>& wallVolume, const CellList<D>& wallCells,
                       Real hWall, const SoilMomentumParams<D>& prm) {
     static_assert(!Pull || Form == PressureForm::volume, "the dry-soil pull is a boundary condition of the volume form");

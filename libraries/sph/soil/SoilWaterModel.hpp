@@ -27,6 +27,7 @@ public:
         // that of the same liquid without soil). Larger h reach further cells.
         const Real cell = Real(1.05) * K::supportFactor * h0_;
         liqCells_.setGrid(box_, cell);
+        liqList_.setGrid(box_, cell, s.neighbourSkin * K::supportFactor * h0_);
         wallCells_.setGrid(box_, cell);
         solidCells_.setGrid(box_, cell);
         dens_ = {s.delta, lp.eos.c0, lp.eos.rho0, g};
@@ -45,6 +46,11 @@ public:
     Real rho0() const override { return lp_.eos.rho0; }
     Vec<D> gravity() const override { return g_; }
     const Box<D>& domain() const override { return box_; }
+    std::string statistics() const override {
+        std::ostringstream o;
+        o << "Neighbour list: " << liqList_.builds() << " builds (skin " << s_.neighbourSkin << " of the support)\n";
+        return o.str();
+    }
 
     void initialise(Particles<D>& p, bool freshStart) override {
         setupSolid(p);
@@ -241,10 +247,11 @@ private:
             liqCells_.build(L.x);
         }
         {
-            // One list per step for the liquid-liquid loops (water content,
+            // One Verlet list for the liquid-liquid loops (water content,
             // continuity, forces); each pair still checks its own (h_i + h_j)/2.
             const Real hm = hMax_;
-            liqList_.build(L.x, liqCells_, [&](std::size_t i) { return K::supportFactor * Real(0.5) * (w_.h[i] + hm); });
+            const bool renumbered = reorder && s_.reorderInterval > 0 && index % s_.reorderInterval == 0;
+            liqList_.update(L.x, [&](std::size_t i) { return K::supportFactor * Real(0.5) * (w_.h[i] + hm); }, renumbered || !reorder);
         }
         typename Timers::Scope ts(this->timers_, "porosity and drag");
         soil::porosityAndDrag<D, K>(L, w_, p.solid, solidCells_, sc_, p.wall, wallVolume_, wallCells_, h0_,
@@ -335,7 +342,7 @@ private:
     Real maxCo_ = 0.25;
     Real hMax_ = 0;
     CellList<D> liqCells_, wallCells_, solidCells_;
-    NeighbourList<D> liqList_;
+    VerletList<D> liqList_;
     soil::SolidConstants sc_;
     soil::LiquidWork<D> w_;
     std::vector<Real> wallVolume_, wallNEff_;
