@@ -16,19 +16,25 @@ def result(case):
     return float(m.group(1)) if m else float("nan")
 
 
+def spacing(case):
+    m = re.search(r"^dp\s+(\S+);", open(os.path.join(case, "system", "fillDict")).read(), re.M)
+    return float(m.group(1)) if m else float("nan")
+
+
 def main():
-    rows = []
+    rows, dps = [], {}
     for case in sorted(glob.glob(os.path.join(HERE, "*_n*_K*"))):
         m = re.match(r"(\w+)_n([\d.]+)_K([\de.+-]+)$", os.path.basename(case))
         if m:
             rows.append((m.group(1), float(m.group(2)), float(m.group(3)), result(case)))
+            dps[rows[-1][:3]] = spacing(case)
     lines = ["# falling-head test, K = (a L/(A dt)) ln(h1/h2) from the standpipe level (a = A, L = 0.04 m; 0.16 m at K = 1e-1)",
              "# target |K/Kin - 1| <= 5 % (paper: up to 26.1 %); nan: the run did not finish",
-             "# model     n     Kin[m/s]   K[m/s]     K/Kin-1"]
+             "# model     n     Kin[m/s]   dp[mm]  K[m/s]     K/Kin-1"]
     worst = {}
     for model, n, Kin, K in sorted(rows):
         err = K / Kin - 1
-        lines.append(f"{model:9s} {n:4.1f}  {Kin:9.3g}  {K:9.4g}  {100 * err:+7.1f} %")
+        lines.append(f"{model:9s} {n:4.1f}  {Kin:9.3g}  {1e3 * dps[(model, n, Kin)]:5.1f}  {K:9.4g}  {100 * err:+7.1f} %")
         worst[model] = max(worst.get(model, 0), abs(err)) if err == err else float("inf")
     for model, w in worst.items():
         lines.append(f"# {model}: max |K/Kin - 1| = {100 * w:.1f} %" if w < float("inf") else f"# {model}: a run did not finish")
