@@ -2,7 +2,7 @@
 // Liquid density, MODEL.md §2: continuity equation with optional delta-SPH
 // diffusion, or summation density. One gather loop per particle (deterministic
 // with any thread count, so a restart reproduces an uninterrupted run).
-#include "sph/neighbours/CellList.hpp"
+#include "sph/neighbours/CrossList.hpp"
 #include "sph/liquid/PairFactors.hpp"
 #include "sph/neighbours/VerletList.hpp"
 #include "sph/particles/ParticleSet.hpp"
@@ -25,17 +25,16 @@ struct DensityParams {
 // rho_j - rho_i, so a still tank is not diffused (check C1).
 template <int D, class K, DensityDiffusion Diff>
 void continuityRate(ParticleSet<D>& liq, const VerletList<D>& liqPairs, const ParticleSet<D>& wall,
-                    const std::vector<Real>& wallVolume, const CellList<D>& wallCells, const K& kernel,
+                    const std::vector<Real>& wallVolume, const CrossList<D>& liquidWall, const K& kernel,
                     const DensityParams<D>& prm, PairFactors& f) {
     f.fill(liq, false);
     const std::vector<Real>& V = f.volume;
-    const Real R = kernel.radius();
     const Real diffCoef = prm.delta * prm.h * prm.c0;
     const Real hydro = prm.rho0 / (prm.c0 * prm.c0);
     const long N = static_cast<long>(liq.size());
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < N; ++i) {
-        const Vec<D> xi = liq.x[i], vi = liq.v[i];
+        const Vec<D> vi = liq.v[i];
         const Real rhoi = liq.rho[i];
         Real div = 0, diff = 0;
         liqPairs.forEach(i, liq.x, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
@@ -49,7 +48,7 @@ void continuityRate(ParticleSet<D>& liq, const VerletList<D>& liqPairs, const Pa
                 diff -= 2 * drho * F * Vj;
             }
         });
-        wallCells.forNeighbours(xi, wall.x, R, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
+        liquidWall.forEach(i, liq.x, wall.x, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
             const Real F = kernel.F(std::sqrt(r2));
             div += wallVolume[j] * (vi - wall.v[j]).dot(xij) * F;
         });
@@ -61,8 +60,7 @@ void continuityRate(ParticleSet<D>& liq, const VerletList<D>& liqPairs, const Pa
 // a wall particle counts as liquid at rest density in its volume.
 template <int D, class K>
 void summationDensity(ParticleSet<D>& liq, const VerletList<D>& liqPairs, const ParticleSet<D>& wall,
-                      const CellList<D>& wallCells, const K& kernel) {
-    const Real R = kernel.radius();
+                      const CrossList<D>& liquidWall, const K& kernel) {
     const long N = static_cast<long>(liq.size());
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < N; ++i) {
@@ -70,7 +68,7 @@ void summationDensity(ParticleSet<D>& liq, const VerletList<D>& liqPairs, const 
         liqPairs.forEach(i, liq.x, [&](std::uint32_t j, const Vec<D>&, Real r2) {
             rho += liq.m[j] * kernel.W(std::sqrt(r2));
         });
-        wallCells.forNeighbours(liq.x[i], wall.x, R, [&](std::uint32_t j, const Vec<D>&, Real r2) {
+        liquidWall.forEach(i, liq.x, wall.x, [&](std::uint32_t j, const Vec<D>&, Real r2) {
             rho += wall.m[j] * kernel.W(std::sqrt(r2));
         });
         liq.rho[i] = rho;

@@ -2,7 +2,7 @@
 // Liquid momentum equation, MODEL.md §3: symmetric pressure gradient,
 // Morris et al. (1997) laminar viscosity, optional Monaghan artificial
 // viscosity, and gravity. Walls enter with their Adami pressure and ghost velocity.
-#include "sph/neighbours/CellList.hpp"
+#include "sph/neighbours/CrossList.hpp"
 #include "sph/liquid/PairFactors.hpp"
 #include "sph/neighbours/VerletList.hpp"
 #include "sph/particles/ParticleSet.hpp"
@@ -21,11 +21,10 @@ struct MomentumParams {
 
 template <int D, class K, Viscosity Visc>
 void liquidAcceleration(ParticleSet<D>& liq, const VerletList<D>& liqPairs, const ParticleSet<D>& wall,
-                        const std::vector<Real>& wallVolume, const CellList<D>& wallCells, const K& kernel,
+                        const std::vector<Real>& wallVolume, const CrossList<D>& liquidWall, const K& kernel,
                         const MomentumParams<D>& prm, PairFactors& f) {
     constexpr bool laminar = Visc != Viscosity::artificial;
     constexpr bool artificial = Visc != Viscosity::laminar;
-    const Real R = kernel.radius();
     const Real eta2 = Real(0.01) * prm.h * prm.h;
     const Real twoMu = 2 * prm.mu;
     const Real ah = prm.alpha * prm.h * prm.c0;
@@ -35,7 +34,7 @@ void liquidAcceleration(ParticleSet<D>& liq, const VerletList<D>& liqPairs, cons
 
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < N; ++i) {
-        const Vec<D> xi = liq.x[i], vi = liq.v[i];
+        const Vec<D> vi = liq.v[i];
         const Real rhoi = liq.rho[i];
         const Real pi = P[i];
         const Real viscI = twoMu / rhoi;
@@ -60,7 +59,7 @@ void liquidAcceleration(ParticleSet<D>& liq, const VerletList<D>& liqPairs, cons
         liqPairs.forEach(i, liq.x, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
             pair(liq.m[j], P[j], V[j], liq.rho[j], liq.v[j], xij, r2);
         });
-        wallCells.forNeighbours(xi, wall.x, R, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
+        liquidWall.forEach(i, liq.x, wall.x, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
             // A wall particle's fixed volume carries its extrapolated density
             // (m = rho_w V_w); a fixed mass would leave a volume gap at the wall
             // and a spurious force of order p/rho per unit length.

@@ -6,6 +6,7 @@
 // the gain (docs/performance.md). Order = cell traversal order, so the sums are
 // the same, bit for bit, as a direct cell-list loop.
 #include "sph/neighbours/CellList.hpp"
+#include "sph/neighbours/PeriodicImages.hpp"
 
 #include <cmath>
 #include <algorithm>
@@ -58,13 +59,12 @@ public:
     // The pairs of `wide` (built on the same positions for a larger radius) that
     // are now closer than r, in wide's order: a Verlet list's exact pairs of this step.
     void selectWithin(const NeighbourList& wide, const std::vector<Vec<D>>& xq, const std::vector<Vec<D>>& x, Real r) {
-        periodic_ = wide.periodic_;
-        period_ = wide.period_;
+        images_ = wide.images_;
         cap_ = wide.cap_;
         const std::size_t N = wide.count_.size();
         count_.resize(N);
         j_.resize(wide.j_.size());
-        image_.resize(periodic_ ? wide.image_.size() : 0);
+        image_.resize(images_.any() ? wide.image_.size() : 0);
         const Real r2max = r * r;
         const long n = long(N);
 #pragma omp parallel for schedule(static)
@@ -74,7 +74,7 @@ public:
             std::uint32_t* oj = &j_[base];
             std::uint32_t c = 0;
             const std::uint32_t n = wide.count_[i];
-            if (!periodic_) {  // images are all zero: no image to copy
+            if (!images_.any()) {  // images are all zero: no image to copy
                 const Vec<D> xi = xq[i];
                 for (std::uint32_t k = 0; k < n; ++k) {
                     const std::uint32_t j = wj[k];
@@ -107,7 +107,7 @@ public:
         const std::size_t base = i * (cap_ + 1);
         const Vec<D> xi = queries[i];
         const std::uint32_t n = count_[i];
-        if (!periodic_) {  // no image shift to decode: the common, walled case
+        if (!images_.any()) {  // no image shift to decode: the common, walled case
             for (std::uint32_t k = 0; k < n; ++k) {
                 const std::uint32_t j = j_[base + k];
                 const Vec<D> xij = xi - x[j];
@@ -117,7 +117,7 @@ public:
         }
         for (std::uint32_t k = 0; k < n; ++k) {
             const std::uint32_t j = j_[base + k];
-            const Vec<D> xij = xi - x[j] - shift(image_[base + k]);
+            const Vec<D> xij = xi - x[j] - images_.shift(image_[base + k]);
             f(j, xij, xij.squaredNorm());
         }
     }
@@ -126,11 +126,8 @@ private:
     template <bool Self, class RadiusOf>
     void fill(const std::vector<Vec<D>>& xq, const std::vector<Vec<D>>& x, const CellList<D>& cells, RadiusOf&& radiusOf) {
         const Box<D>& box = cells.box();
-        periodic_ = false;
-        for (int d = 0; d < D; ++d) {
-            period_[d] = box.periodic[d] ? box.hi[d] - box.lo[d] : 0;
-            periodic_ = periodic_ || box.periodic[d];
-        }
+        images_.setBox(box);
+        const bool periodic = images_.any();
         const std::size_t N = xq.size();
         count_.assign(N, 0);
         for (;;) {
@@ -147,7 +144,7 @@ private:
                 cells.forCandidates(xq[i], x, r, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
                     const std::uint32_t slot = std::min(c, cap_);
                     j_[base + slot] = j;
-                    image_[base + slot] = periodic_ ? imageCode(xq[i] - x[j] - xij) : std::uint8_t(zeroImage);
+                    image_[base + slot] = periodic ? images_.code(xq[i] - x[j] - xij) : PeriodicImages<D>::zero;
                     if constexpr (Self) c += std::uint32_t((r2 < r2max) & (j != std::uint32_t(i)));
                     else c += std::uint32_t(r2 < r2max);
                 });
@@ -159,27 +156,8 @@ private:
         }
     }
 
-    // Images are -1, 0, +1 periods per axis (the support is shorter than the box
-    // on periodic axes in every case the solvers accept), coded base 3.
-    std::uint8_t imageCode(const Vec<D>& s) const {
-        int code = 0, mul = 1;
-        for (int d = 0; d < D; ++d) {
-            const int q = period_[d] > 0 ? int(std::lround(s[d] / period_[d])) : 0;
-            code += (q + 1) * mul;
-            mul *= 3;
-        }
-        return std::uint8_t(code);
-    }
-    Vec<D> shift(std::uint8_t code) const {
-        Vec<D> s;
-        for (int d = 0; d < D; ++d) { s[d] = Real(int(code % 3) - 1) * period_[d]; code /= 3; }
-        return s;
-    }
-
-    static constexpr int zeroImage = D == 2 ? 4 : 13;  // code of (0, 0[, 0])
     std::uint32_t cap_ = D == 2 ? 48 : 160;
-    bool periodic_ = false;
-    Vec<D> period_ = Vec<D>::Zero();
+    PeriodicImages<D> images_;
     std::vector<std::uint32_t> count_, j_;
     std::vector<std::uint8_t> image_;
 };

@@ -20,7 +20,7 @@ public:
         : s_(s), lp_(lp), g_(g), box_(box), dp_(dp), kernel_(s.hCoeff * dp) {
         orderCells_.setGrid(box_, kernel_.radius());
         liqPairs_.setGrid(box_, kernel_.radius(), s.neighbourSkin * kernel_.radius());
-        wallCells_.setGrid(box_, kernel_.radius());
+        wallCells_.setGrid(box_, kernel_.radius() * (1 + s.neighbourSkin));
         dens_ = {s.delta, kernel_.h(), lp.eos.c0, lp.eos.rho0, g};
         mom_ = {lp.mu, s.alpha, lp.eos.c0, kernel_.h(), g};
     }
@@ -44,13 +44,13 @@ public:
         for (std::size_t w = 0; w < p.wall.size(); ++w) wallVolume_[w] = p.wall.m[w] / lp_.eos.rho0;
         updateLists(p, true);
         if (freshStart) {
-            if (s_.density == DensityMethod::summation) summationDensity<D, K>(p.liquid, liqPairs_, p.wall, wallCells_, kernel_);
+            if (s_.density == DensityMethod::summation) summationDensity<D, K>(p.liquid, liqPairs_, p.wall, liquidWall_, kernel_);
             pressures(p);
-            adamiWallState<D, K>(p.wall, p.liquid, wallLiquid_, nearWalls_, nearWallX_, kernel_, lp_.eos, g_);
+            adamiWallState<D, K>(p.wall, p.liquid, wallLiquid_, kernel_, lp_.eos, g_);
             forces(p);
         } else {
             // Wall ghost velocities are not stored; the rest of the state is.
-            adamiWallState<D, K>(p.wall, p.liquid, wallLiquid_, nearWalls_, nearWallX_, kernel_, lp_.eos, g_);
+            adamiWallState<D, K>(p.wall, p.liquid, wallLiquid_, kernel_, lp_.eos, g_);
         }
     }
 
@@ -79,7 +79,7 @@ public:
         {
             typename Timers::Scope t(this->timers_, "density");
             if (s_.density == DensityMethod::summation) {
-                summationDensity<D, K>(L, liqPairs_, p.wall, wallCells_, kernel_);
+                summationDensity<D, K>(L, liqPairs_, p.wall, liquidWall_, kernel_);
             } else {
                 continuityDispatch(p);
                 const long N = static_cast<long>(L.size());
@@ -90,7 +90,7 @@ public:
         }
         {
             typename Timers::Scope t(this->timers_, "walls");
-            adamiWallState<D, K>(p.wall, L, wallLiquid_, nearWalls_, nearWallX_, kernel_, lp_.eos, g_);
+            adamiWallState<D, K>(p.wall, L, wallLiquid_, kernel_, lp_.eos, g_);
         }
         {
             typename Timers::Scope t(this->timers_, "forces");
@@ -107,23 +107,14 @@ public:
 
 private:
     // The liquid pairs and the wall-liquid pairs are built together, for the
-    // same radius (support + skin), so both stay valid while the liquid list is.
-    // Only the wall particles with liquid in reach get a row: most of a tank's
-    // walls are dry, and a row costs a neighbour list's stride of memory.
+    // same radius (support + skin), so both stay valid while the liquid list
+    // is (the walls are fixed). Pairs just beyond the support add exact zeros
+    // to the wall sums, so none are selected per step.
     void updateLists(Particles<D>& p, bool force) {
         if (!liqPairs_.update(p.liquid.x, force)) return;
-        const Real r = liqPairs_.radius(), r2max = r * r;
-        nearWalls_.clear();
-        nearWallX_.clear();
-        for (std::size_t w = 0; w < p.wall.size(); ++w) {
-            bool near = false;
-            liqPairs_.cells().forCandidates(p.wall.x[w], p.liquid.x, r, [&](std::uint32_t, const Vec<D>&, Real r2) { near = near || r2 < r2max; });
-            if (!near) continue;
-            nearWalls_.push_back(std::uint32_t(w));
-            nearWallX_.push_back(p.wall.x[w]);
-        }
-        wallLiquid_.buildCross(nearWallX_, p.liquid.x, liqPairs_.cells(), r);
-        wallLiquid_.sortByIndex();
+        const Real r = liqPairs_.radius();
+        wallLiquid_.build(p.wall.x, p.liquid.x, liqPairs_.cells(), r);
+        liquidWall_.build(p.liquid.x, p.wall.x, wallCells_, r);
     }
 
     void kickDrift(ParticleSet<D>& L, Real dt, StepReport<D>& rep) {
@@ -150,17 +141,17 @@ private:
 
     void continuityDispatch(Particles<D>& p) {
         switch (s_.diffusion) {
-            case DensityDiffusion::none: continuityRate<D, K, DensityDiffusion::none>(p.liquid, liqPairs_, p.wall, wallVolume_, wallCells_, kernel_, dens_, factors_); break;
-            case DensityDiffusion::Molteni: continuityRate<D, K, DensityDiffusion::Molteni>(p.liquid, liqPairs_, p.wall, wallVolume_, wallCells_, kernel_, dens_, factors_); break;
-            case DensityDiffusion::Fourtakas: continuityRate<D, K, DensityDiffusion::Fourtakas>(p.liquid, liqPairs_, p.wall, wallVolume_, wallCells_, kernel_, dens_, factors_); break;
+            case DensityDiffusion::none: continuityRate<D, K, DensityDiffusion::none>(p.liquid, liqPairs_, p.wall, wallVolume_, liquidWall_, kernel_, dens_, factors_); break;
+            case DensityDiffusion::Molteni: continuityRate<D, K, DensityDiffusion::Molteni>(p.liquid, liqPairs_, p.wall, wallVolume_, liquidWall_, kernel_, dens_, factors_); break;
+            case DensityDiffusion::Fourtakas: continuityRate<D, K, DensityDiffusion::Fourtakas>(p.liquid, liqPairs_, p.wall, wallVolume_, liquidWall_, kernel_, dens_, factors_); break;
         }
     }
 
     void forces(Particles<D>& p) {
         switch (s_.viscosity) {
-            case Viscosity::laminar: liquidAcceleration<D, K, Viscosity::laminar>(p.liquid, liqPairs_, p.wall, wallVolume_, wallCells_, kernel_, mom_, factors_); break;
-            case Viscosity::artificial: liquidAcceleration<D, K, Viscosity::artificial>(p.liquid, liqPairs_, p.wall, wallVolume_, wallCells_, kernel_, mom_, factors_); break;
-            case Viscosity::laminarArtificial: liquidAcceleration<D, K, Viscosity::laminarArtificial>(p.liquid, liqPairs_, p.wall, wallVolume_, wallCells_, kernel_, mom_, factors_); break;
+            case Viscosity::laminar: liquidAcceleration<D, K, Viscosity::laminar>(p.liquid, liqPairs_, p.wall, wallVolume_, liquidWall_, kernel_, mom_, factors_); break;
+            case Viscosity::artificial: liquidAcceleration<D, K, Viscosity::artificial>(p.liquid, liqPairs_, p.wall, wallVolume_, liquidWall_, kernel_, mom_, factors_); break;
+            case Viscosity::laminarArtificial: liquidAcceleration<D, K, Viscosity::laminarArtificial>(p.liquid, liqPairs_, p.wall, wallVolume_, liquidWall_, kernel_, mom_, factors_); break;
         }
     }
 
@@ -172,9 +163,8 @@ private:
     K kernel_;
     Real maxCo_ = 0.25;
     CellList<D> wallCells_, orderCells_;
-    NeighbourList<D> wallLiquid_;  // the liquid near each of nearWalls_, for the Adami wall state
-    std::vector<std::uint32_t> nearWalls_;
-    std::vector<Vec<D>> nearWallX_;
+    CrossList<D> wallLiquid_;  // the liquid near each wall particle, for the Adami wall state
+    CrossList<D> liquidWall_;  // the walls near each liquid particle
     VerletList<D> liqPairs_;  // liquid-liquid pairs, shared by the loops and kept for several steps
     std::vector<Real> wallVolume_;  // m/rho0: the lattice volume of each wall particle
     DensityParams<D> dens_;

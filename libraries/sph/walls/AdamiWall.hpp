@@ -4,31 +4,21 @@
 // part (g - a_w).sum rho_f r_wf W, which gives the correct pressure at the wall
 // (check C1), and a mirrored velocity 2 v_w - <v_f> for no-slip viscosity.
 #include "sph/liquid/TaitEOS.hpp"
-#include "sph/neighbours/NeighbourList.hpp"
+#include "sph/neighbours/CrossList.hpp"
 #include "sph/particles/ParticleSet.hpp"
 
 namespace sph {
 
 template <int D, class K>
-void adamiWallState(ParticleSet<D>& wall, const ParticleSet<D>& liq, const NeighbourList<D>& nearLiquid,
-                    const std::vector<std::uint32_t>& nearWalls, const std::vector<Vec<D>>& nearWallX, const K& kernel, const TaitEOS& eos, const Vec<D>& g) {
-    // Walls with no liquid in reach take the rest state; nearLiquid row k lists
-    // the liquid near wall nearWalls[k], at nearWallX[k] (possibly just beyond
-    // the support: W = 0 there).
+void adamiWallState(ParticleSet<D>& wall, const ParticleSet<D>& liq, const CrossList<D>& wallLiquid,
+                    const K& kernel, const TaitEOS& eos, const Vec<D>& g) {
     const long N = static_cast<long>(wall.size());
 #pragma omp parallel for schedule(static)
     for (long w = 0; w < N; ++w) {
-        wall.p[w] = 0;
-        wall.rho[w] = eos.rho0;
-        wall.vb[w] = wall.v[w];
-    }
-    const long M = static_cast<long>(nearWalls.size());
-#pragma omp parallel for schedule(static)
-    for (long k = 0; k < M; ++k) {
-        const std::uint32_t w = nearWalls[k];
         Real sumW = 0, sumP = 0;
         Vec<D> sumRhoR = Vec<D>::Zero(), sumV = Vec<D>::Zero();
-        nearLiquid.forEach(std::size_t(k), nearWallX, liq.x, [&](std::uint32_t f, const Vec<D>& xwf, Real r2) {
+        // Listed liquid may lie just beyond the support (a Verlet skin): W is zero there.
+        wallLiquid.forEach(w, wall.x, liq.x, [&](std::uint32_t f, const Vec<D>& xwf, Real r2) {
             const Real W = kernel.W(std::sqrt(r2));
             sumW += W;
             sumP += liq.p[f] * W;
@@ -40,6 +30,10 @@ void adamiWallState(ParticleSet<D>& wall, const ParticleSet<D>& liq, const Neigh
             wall.p[w] = (sumP + (g - wall.a[w]).dot(sumRhoR)) / sumW;
             wall.rho[w] = eos.density(wall.p[w]);
             wall.vb[w] = 2 * wall.v[w] - sumV / sumW;
+        } else {
+            wall.p[w] = 0;
+            wall.rho[w] = eos.rho0;
+            wall.vb[w] = wall.v[w];
         }
     }
 }

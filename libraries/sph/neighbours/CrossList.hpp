@@ -1,0 +1,67 @@
+#pragma once
+// Neighbours of each point of one set (queries) among another (targets), within
+// r, in compressed rows: a row costs only its neighbours, so a tank's many dry
+// wall particles or a liquid far from walls cost no memory. Built in two passes
+// (count, then fill), for lists rebuilt rarely (a Verlet list's rebuilds).
+// Neighbours are in index order.
+#include "sph/neighbours/CellList.hpp"
+#include "sph/neighbours/PeriodicImages.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+namespace sph {
+
+template <int D>
+class CrossList {
+public:
+    // `cells` must be built on `targets`.
+    void build(const std::vector<Vec<D>>& queries, const std::vector<Vec<D>>& targets, const CellList<D>& cells, Real r) {
+        const long N = long(queries.size());
+        const Real r2max = r * r;
+        offset_.assign(N + 1, 0);
+        images_.setBox(cells.box());
+#pragma omp parallel for schedule(static)
+        for (long i = 0; i < N; ++i) {
+            std::uint32_t c = 0;
+            cells.forCandidates(queries[i], targets, r, [&](std::uint32_t, const Vec<D>&, Real r2) { c += std::uint32_t(r2 < r2max); });
+            offset_[i + 1] = c;
+        }
+        for (long i = 0; i < N; ++i) offset_[i + 1] += offset_[i];
+        entry_.resize(offset_[N]);
+#pragma omp parallel for schedule(static)
+        for (long i = 0; i < N; ++i) {
+            Entry* row = entry_.data() + offset_[i];
+            std::uint32_t c = 0;
+            cells.forCandidates(queries[i], targets, r, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
+                if (r2 < r2max) row[c++] = {j, images_.any() ? images_.code(queries[i] - targets[j] - xij) : PeriodicImages<D>::zero};
+            });
+            std::sort(row, row + c, [](const Entry& a, const Entry& b) { return a.j < b.j; });
+        }
+    }
+
+    bool empty(std::size_t i) const { return offset_[i] == offset_[i + 1]; }
+
+    // Calls f(j, xij, r2), xij = queries[i] - targets[j], for every listed neighbour of i.
+    template <class F>
+    void forEach(std::size_t i, const std::vector<Vec<D>>& queries, const std::vector<Vec<D>>& targets, F&& f) const {
+        const Vec<D> xi = queries[i];
+        for (std::size_t k = offset_[i], e = offset_[i + 1]; k < e; ++k) {
+            const std::uint32_t j = entry_[k].j;
+            const Vec<D> xij = images_.any() ? Vec<D>(xi - targets[j] - images_.shift(entry_[k].image)) : Vec<D>(xi - targets[j]);
+            f(j, xij, xij.squaredNorm());
+        }
+    }
+
+private:
+    struct Entry {
+        std::uint32_t j;
+        std::uint8_t image;
+    };
+    PeriodicImages<D> images_;
+    std::vector<std::size_t> offset_;
+    std::vector<Entry> entry_;
+};
+
+}  // namespace sph
