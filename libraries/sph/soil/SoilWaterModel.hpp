@@ -221,6 +221,17 @@ private:
 
     // Smoothing lengths, cells, porosity and drag rate at the current positions.
     void neighbourhood(Particles<D>& p, long index, bool reorder) {
+        neighbourSearch(p, index, reorder);
+        // Timed apart from the search (the two used to nest and count twice).
+        typename Timers::Scope t(this->timers_, "porosity and drag");
+        auto& L = p.liquid;
+        soil::porosityAndDrag<D, K>(L, w_, p.solid, solidCells_, sc_, p.wall, wallVolume_, wallCells_, h0_,
+                                    sp_.minPorosity, sp_.porosityCorrection, L.field("dragRate"));
+        L.field("porosity") = w_.porosity;
+        if (unsaturated()) partialSaturation(p);
+    }
+
+    void neighbourSearch(Particles<D>& p, long index, bool reorder) {
         typename Timers::Scope t(this->timers_, "neighbour search");
         auto& L = p.liquid;
         const long N = static_cast<long>(L.size());
@@ -253,11 +264,6 @@ private:
             const bool renumbered = reorder && s_.reorderInterval > 0 && index % s_.reorderInterval == 0;
             liqList_.update(L.x, [&](std::size_t i) { return K::supportFactor * Real(0.5) * (w_.h[i] + hm); }, renumbered || !reorder);
         }
-        typename Timers::Scope ts(this->timers_, "porosity and drag");
-        soil::porosityAndDrag<D, K>(L, w_, p.solid, solidCells_, sc_, p.wall, wallVolume_, wallCells_, h0_,
-                                    sp_.minPorosity, sp_.porosityCorrection, L.field("dragRate"));
-        L.field("porosity") = w_.porosity;
-        if (unsaturated()) partialSaturation(p);
     }
 
     void pressures(Particles<D>& p) {
