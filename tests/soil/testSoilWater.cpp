@@ -64,7 +64,10 @@ SoilFieldAt probe(const Vec<2>& x, Real n, Real K, bool correction, bool withFlo
     w.porosity = {0};
     w.wallOpen = {0};
     std::vector<Real> drag(1);
-    soil::porosityAndDrag<2, WendlandC2<2>>(liq, w, solid, sc, c, wall, wallVolume, wc, h, 0.02, correction, drag);
+    CrossList<2> liqSolid, liqWall;
+    liqSolid.build(liq.x, solid.x, sc, 2 * h);
+    liqWall.build(liq.x, wall.x, wc, 2 * h);
+    soil::porosityAndDrag<2, WendlandC2<2>>(liq, w, solid, liqSolid, c, wall, wallVolume, liqWall, h, 0.02, correction, drag);
     return {w.porosity[0], drag[0]};
 }
 

@@ -18,13 +18,19 @@ class CrossList {
 public:
     // `cells` must be built on `targets`.
     void build(const std::vector<Vec<D>>& queries, const std::vector<Vec<D>>& targets, const CellList<D>& cells, Real r) {
+        build(queries, targets, cells, [r](std::size_t) { return r; });
+    }
+
+    // The same with a radius per query point, radiusOf(i).
+    template <class RadiusOf>
+    void build(const std::vector<Vec<D>>& queries, const std::vector<Vec<D>>& targets, const CellList<D>& cells, RadiusOf&& radiusOf) {
         const long N = long(queries.size());
-        const Real r2max = r * r;
         offset_.assign(N + 1, 0);
         images_.setBox(cells.box());
 #pragma omp parallel for schedule(static)
         for (long i = 0; i < N; ++i) {
             std::uint32_t c = 0;
+            const Real r = radiusOf(std::size_t(i)), r2max = r * r;
             cells.forCandidates(queries[i], targets, r, [&](std::uint32_t, const Vec<D>&, Real r2) { c += std::uint32_t(r2 < r2max); });
             offset_[i + 1] = c;
         }
@@ -34,6 +40,7 @@ public:
         for (long i = 0; i < N; ++i) {
             Entry* row = entry_.data() + offset_[i];
             std::uint32_t c = 0;
+            const Real r = radiusOf(std::size_t(i)), r2max = r * r;
             cells.forCandidates(queries[i], targets, r, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
                 if (r2 < r2max) row[c++] = {j, images_.any() ? images_.code(queries[i] - targets[j] - xij) : PeriodicImages<D>::zero};
             });

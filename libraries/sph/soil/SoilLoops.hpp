@@ -8,6 +8,7 @@
 // rho/nEff the intrinsic density that enters the EOS.
 #include "sph/liquid/TaitEOS.hpp"
 #include "sph/neighbours/CellList.hpp"
+#include "sph/neighbours/CrossList.hpp"
 #include "sph/neighbours/VerletList.hpp"
 #include "sph/particles/ParticleSet.hpp"
 #include "sph/solver/Schemes.hpp"
@@ -57,8 +58,8 @@ struct SolidConstants {
 // 0.5 % (1 - n), which is 2 % of n at n = 0.2 and shows in the pore pressure.
 template <int D, class K>
 void porosityAndDrag(const ParticleSet<D>& liq, LiquidWork<D>& w, const ParticleSet<D>& solid,
-                     const CellList<D>& solidCells, const SolidConstants& sc, const ParticleSet<D>& wall,
-                     const std::vector<Real>& wallVolume, const CellList<D>& wallCells, Real hSolid,
+                     const CrossList<D>& liqSolid, const SolidConstants& sc, const ParticleSet<D>& wall,
+                     const std::vector<Real>& wallVolume, const CrossList<D>& liqWall, Real hSolid,
                      Real minPorosity, bool correction, std::vector<Real>& dragRate) {
     const long N = static_cast<long>(liq.size());
 #pragma omp parallel for schedule(static)
@@ -66,15 +67,18 @@ void porosityAndDrag(const ParticleSet<D>& liq, LiquidWork<D>& w, const Particle
         const Real hi = w.h[i];
         const Real hij = Real(0.5) * (hi + hSolid);
         const K kernel(hij);  // one h for all of i's solid and wall pairs: no per-pair normalisation
+        const Real r2max = K::supportFactor * K::supportFactor * hij * hij;
         Real phi = 0, gk = 0, bulk = 0;
-        solidCells.forNeighbours(liq.x[i], solid.x, K::supportFactor * hij, [&](std::uint32_t j, const Vec<D>&, Real r2) {
+        liqSolid.forEach(i, liq.x, solid.x, [&](std::uint32_t j, const Vec<D>&, Real r2) {
+            if (r2 >= r2max) return;  // listed for a skin beyond the support
             const Real W = kernel.W(std::sqrt(r2));
             phi += sc.trueVolume[j] * W;
             bulk += sc.bulkVolume[j] * W;
             gk += sc.bulkVolume[j] * sc.gOverK[j] * W;
         });
         Real cover = 0;
-        wallCells.forNeighbours(liq.x[i], wall.x, K::supportFactor * hij, [&](std::uint32_t j, const Vec<D>&, Real r2) {
+        liqWall.forEach(i, liq.x, wall.x, [&](std::uint32_t j, const Vec<D>&, Real r2) {
+            if (r2 >= r2max) return;
             cover += wallVolume[j] * kernel.W(std::sqrt(r2));
         });
         w.wallOpen[i] = std::max(Real(0.25), 1 - cover);
@@ -119,13 +123,13 @@ struct SoilDensityParams {
 // of n at the soil surface). Fourtakas hydrostatic correction when Diff says so.
 template <int D, class K, DensityDiffusion Diff>
 void soilContinuity(ParticleSet<D>& liq, const LiquidWork<D>& w, const VerletList<D>& liqList,
-                    const ParticleSet<D>& wall, const std::vector<Real>& wallVolume, const CellList<D>& wallCells,
+                    const ParticleSet<D>& wall, const std::vector<Real>& wallVolume, const CrossList<D>& liqWall,
                     Real hWall, const SoilDensityParams<D>& prm) {
     const Real hydro = prm.rho0 / (prm.c0 * prm.c0);
     const long N = static_cast<long>(liq.size());
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < N; ++i) {
-        const Vec<D> xi = liq.x[i], vi = liq.v[i];
+        const Vec<D> vi = liq.v[i];
         const Real hi = w.h[i], rhoi = liq.rho[i], ri = rhoi / w.nEff[i];
         Real div = 0, diff = 0;
         liqList.forEach(i, liq.x, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
@@ -140,8 +144,9 @@ void soilContinuity(ParticleSet<D>& liq, const LiquidWork<D>& w, const VerletLis
                 diff -= 2 * d * F * Vj * hij;
             }
         });
-        const Real hiw = Real(0.5) * (hi + hWall);
-        wallCells.forNeighbours(xi, wall.x, K::supportFactor * hiw, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
+        const Real hiw = Real(0.5) * (hi + hWall), r2w = K::supportFactor * K::supportFactor * hiw * hiw;
+        liqWall.forEach(i, liq.x, wall.x, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
+            if (r2 >= r2w) return;
             const Real F = K::F(std::sqrt(r2), hiw);
             div += wallVolume[j] * (vi - wall.v[j]).dot(xij) * F;
         });
@@ -203,7 +208,7 @@ struct SoilMomentumParams {
 // enters the pores), which keeps liquid particles from attracting (clumping).
 template <int D, class K, PressureForm Form, Viscosity Visc, bool Pull = false>
 void soilAcceleration(ParticleSet<D>& liq, const LiquidWork<D>& w, const VerletList<D>& liqList,
-                      const ParticleSet<D>& wall, const std::vector<Real>& wallVolume, const CellList<D>& wallCells,
+                      const ParticleSet<D>& wall, const std::vector<Real>& wallVolume, const CrossList<D>& liqWall,
                       Real hWall, const SoilMomentumParams<D>& prm) {
     static_assert(!Pull || Form == PressureForm::volume, "the dry-soil pull is a boundary condition of the volume form");
     constexpr bool laminar = Visc != Viscosity::artificial;
@@ -212,7 +217,7 @@ void soilAcceleration(ParticleSet<D>& liq, const LiquidWork<D>& w, const VerletL
     const long N = static_cast<long>(liq.size());
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < N; ++i) {
-        const Vec<D> xi = liq.x[i], vi = liq.v[i];
+        const Vec<D> vi = liq.v[i];
         const Real hi = w.h[i], rhoi = liq.rho[i];
         Real pi = liq.p[i];
         const Real oi = Pull ? w.dryPull[i] : Real(0);
@@ -241,8 +246,9 @@ void soilAcceleration(ParticleSet<D>& liq, const LiquidWork<D>& w, const VerletL
             if (r2 >= K::supportFactor * K::supportFactor * hij * hij) return;
             pair(liq.m[j], liq.p[j], liq.rho[j], liq.v[j], xij, r2, hij);
         });
-        const Real hiw = Real(0.5) * (hi + hWall);
-        wallCells.forNeighbours(xi, wall.x, K::supportFactor * hiw, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
+        const Real hiw = Real(0.5) * (hi + hWall), r2w = K::supportFactor * K::supportFactor * hiw * hiw;
+        liqWall.forEach(i, liq.x, wall.x, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
+            if (r2 >= r2w) return;
             pair(wall.rho[j] * wallVolume[j], wall.p[j], wall.rho[j], wall.vb[j], xij, r2, hiw);
         });
         liq.a[i] = w.nEff[i] * pres + visc + prm.g;

@@ -225,7 +225,7 @@ private:
         // Timed apart from the search (the two used to nest and count twice).
         typename Timers::Scope t(this->timers_, "porosity and drag");
         auto& L = p.liquid;
-        soil::porosityAndDrag<D, K>(L, w_, p.solid, solidCells_, sc_, p.wall, wallVolume_, wallCells_, h0_,
+        soil::porosityAndDrag<D, K>(L, w_, p.solid, liqSolid_, sc_, p.wall, wallVolume_, liqWall_, h0_,
                                     sp_.minPorosity, sp_.porosityCorrection, L.field("dragRate"));
         L.field("porosity") = w_.porosity;
         if (unsaturated()) partialSaturation(p);
@@ -263,7 +263,32 @@ private:
             const Real hm = hMax_;
             const bool renumbered = reorder && s_.reorderInterval > 0 && index % s_.reorderInterval == 0;
             liqList_.update(L.x, [&](std::size_t i) { return K::supportFactor * Real(0.5) * (w_.h[i] + hm); }, renumbered || !reorder);
+            updateFixedNeighbours(p, renumbered || !reorder);
         }
+    }
+
+    // The solid and wall particles near each liquid particle, for pairs of
+    // support 2 (h_i + h0)/2, listed for that radius plus the skin. The solid
+    // and the walls are fixed, so the lists hold while max_i (|x_i - x_i at the
+    // build| + (h_i - h_i at the build)) <= skin (for the Wendland and cubic
+    // support 2h); renumbering the liquid rebuilds them.
+    void updateFixedNeighbours(Particles<D>& p, bool force) {
+        const auto& L = p.liquid;
+        const long N = static_cast<long>(L.size());
+        const Real skin = s_.neighbourSkin * K::supportFactor * h0_, half = Real(0.5) * K::supportFactor;
+        bool rebuild = force || fixedX0_.size() != L.size();
+        if (!rebuild) {
+            Real m = 0;
+#pragma omp parallel for schedule(static) reduction(max : m)
+            for (long i = 0; i < N; ++i) m = std::max(m, (L.x[i] - fixedX0_[i]).norm() + half * (w_.h[i] - fixedH0_[i]));
+            rebuild = m > skin;
+        }
+        if (!rebuild) return;
+        fixedX0_ = L.x;
+        fixedH0_ = w_.h;
+        auto radius = [&](std::size_t i) { return half * (w_.h[i] + h0_) + skin; };
+        liqSolid_.build(L.x, p.solid.x, solidCells_, radius);
+        liqWall_.build(L.x, p.wall.x, wallCells_, radius);
     }
 
     void pressures(Particles<D>& p) {
@@ -311,9 +336,9 @@ private:
     void continuity(Particles<D>& p) {
         auto& L = p.liquid;
         switch (s_.diffusion) {
-            case DensityDiffusion::none: soil::soilContinuity<D, K, DensityDiffusion::none>(L, w_, liqList_, p.wall, wallVolume_, wallCells_, h0_, dens_); break;
-            case DensityDiffusion::Molteni: soil::soilContinuity<D, K, DensityDiffusion::Molteni>(L, w_, liqList_, p.wall, wallVolume_, wallCells_, h0_, dens_); break;
-            case DensityDiffusion::Fourtakas: soil::soilContinuity<D, K, DensityDiffusion::Fourtakas>(L, w_, liqList_, p.wall, wallVolume_, wallCells_, h0_, dens_); break;
+            case DensityDiffusion::none: soil::soilContinuity<D, K, DensityDiffusion::none>(L, w_, liqList_, p.wall, wallVolume_, liqWall_, h0_, dens_); break;
+            case DensityDiffusion::Molteni: soil::soilContinuity<D, K, DensityDiffusion::Molteni>(L, w_, liqList_, p.wall, wallVolume_, liqWall_, h0_, dens_); break;
+            case DensityDiffusion::Fourtakas: soil::soilContinuity<D, K, DensityDiffusion::Fourtakas>(L, w_, liqList_, p.wall, wallVolume_, liqWall_, h0_, dens_); break;
         }
     }
 
@@ -321,9 +346,9 @@ private:
     void forcesWith(Particles<D>& p) {
         auto& L = p.liquid;
         switch (s_.viscosity) {
-            case Viscosity::laminar: soil::soilAcceleration<D, K, F, Viscosity::laminar, Pull>(L, w_, liqList_, p.wall, wallVolume_, wallCells_, h0_, mom_); break;
-            case Viscosity::artificial: soil::soilAcceleration<D, K, F, Viscosity::artificial, Pull>(L, w_, liqList_, p.wall, wallVolume_, wallCells_, h0_, mom_); break;
-            case Viscosity::laminarArtificial: soil::soilAcceleration<D, K, F, Viscosity::laminarArtificial, Pull>(L, w_, liqList_, p.wall, wallVolume_, wallCells_, h0_, mom_); break;
+            case Viscosity::laminar: soil::soilAcceleration<D, K, F, Viscosity::laminar, Pull>(L, w_, liqList_, p.wall, wallVolume_, liqWall_, h0_, mom_); break;
+            case Viscosity::artificial: soil::soilAcceleration<D, K, F, Viscosity::artificial, Pull>(L, w_, liqList_, p.wall, wallVolume_, liqWall_, h0_, mom_); break;
+            case Viscosity::laminarArtificial: soil::soilAcceleration<D, K, F, Viscosity::laminarArtificial, Pull>(L, w_, liqList_, p.wall, wallVolume_, liqWall_, h0_, mom_); break;
         }
     }
     // One dispatch per loop: form and suction are template arguments of the pair loop.
@@ -348,6 +373,9 @@ private:
     Real maxCo_ = 0.25;
     Real hMax_ = 0;
     CellList<D> liqCells_, wallCells_, solidCells_;
+    CrossList<D> liqSolid_, liqWall_;  // fixed neighbours of the liquid (updateFixedNeighbours)
+    std::vector<Vec<D>> fixedX0_;
+    std::vector<Real> fixedH0_;
     VerletList<D> liqList_;
     soil::SolidConstants sc_;
     soil::LiquidWork<D> w_;
