@@ -70,10 +70,12 @@ def main(full):
     os.makedirs(WORK, exist_ok=True)
     os.makedirs(OUT, exist_ok=True)
     rows = []
+    # Runs of a few seconds each: the comparisons below are ratios of them, and
+    # one-second runs scattered by +-5 % on this machine.
     ref = prepare("damBreakReference", os.path.join(ROOT, "benchmarks/cases/damBreakReference"),
-                  [("system/controlDict", "endTime", "0.02"), ("system/controlDict", "writeInterval", "0.02")])
+                  [("system/controlDict", "endTime", "0.05"), ("system/controlDict", "writeInterval", "0.05")])
     d3 = prepare("damBreak3D", os.path.join(ROOT, "tutorials/liquidSph/damBreak3D"),
-                 [("system/controlDict", "endTime", "0.02"), ("system/controlDict", "writeInterval", "0.02")])
+                 [("system/controlDict", "endTime", "0.04"), ("system/controlDict", "writeInterval", "0.04")])
     for threads in (1, 2):
         for name, case, dim in (("damBreakReference 2D", ref, 2), ("damBreak 3D", d3, 3)):
             r = solve(case, threads)
@@ -105,8 +107,8 @@ def main(full):
     print(rows[-1], flush=True)
     soilEdits = [("system/fillDict", "dp", "0.0025"), ("system/fillDict", "regions/floor/max", "(0.2 0)"),
                  ("system/fillDict", "regions/soil/max", "(0.2 0.08)"), ("system/fillDict", "regions/water/max", "(0.2 0.16)"),
-                 ("constant/domain", "max", "(0.2 0.3)"), ("system/controlDict", "endTime", "0.02"),
-                 ("system/controlDict", "writeInterval", "0.02"), ("system/controlDict", "functions", "{}")]
+                 ("constant/domain", "max", "(0.2 0.3)"), ("system/controlDict", "endTime", "0.06"),
+                 ("system/controlDict", "writeInterval", "0.06"), ("system/controlDict", "functions", "{}")]
     withSoil = prepare("soilLayer", os.path.join(ROOT, "tutorials/soilWaterSph/saturatedSoil"), soilEdits)
     r = solve(withSoil, 2, "soilWaterSph")
     rows.append(dict(benchmark="saturated soil layer (fixed skeleton)", dim=2, threads=2, **r))
