@@ -50,6 +50,19 @@ public:
 
     bool empty(std::size_t i) const { return offset_[i] == offset_[i + 1]; }
 
+    // The queries were renumbered: new query k is old query order[k]. The rows
+    // move with them; their contents (target indices) stay valid.
+    void permuteQueries(const std::vector<std::uint32_t>& order) {
+        const std::size_t N = order.size();
+        std::vector<std::size_t> offset(N + 1, 0);
+        for (std::size_t k = 0; k < N; ++k) offset[k + 1] = offset[k] + (offset_[order[k] + 1] - offset_[order[k]]);
+        std::vector<Entry> entry(entry_.size());
+        for (std::size_t k = 0; k < N; ++k)
+            std::copy(entry_.begin() + offset_[order[k]], entry_.begin() + offset_[order[k] + 1], entry.begin() + offset[k]);
+        offset_.swap(offset);
+        entry_.swap(entry);
+    }
+
     // Calls f(j, xij, r2), xij = queries[i] - targets[j], for every listed neighbour of i.
     template <class F>
     void forEach(std::size_t i, const std::vector<Vec<D>>& queries, const std::vector<Vec<D>>& targets, F&& f) const {

@@ -67,10 +67,10 @@ void porosityAndDrag(const ParticleSet<D>& liq, LiquidWork<D>& w, const Particle
         const Real hi = w.h[i];
         const Real hij = Real(0.5) * (hi + hSolid);
         const K kernel(hij);  // one h for all of i's solid and wall pairs: no per-pair normalisation
-        const Real r2max = K::supportFactor * K::supportFactor * hij * hij;
         Real phi = 0, gk = 0, bulk = 0;
+        const Real r2max = K::supportFactor * K::supportFactor * hij * hij;
         liqSolid.forEach(i, liq.x, solid.x, [&](std::uint32_t j, const Vec<D>&, Real r2) {
-            if (r2 >= r2max) return;  // listed for a skin beyond the support
+            if (r2 >= r2max) return;  // listed for the skin, beyond the support
             const Real W = kernel.W(std::sqrt(r2));
             phi += sc.trueVolume[j] * W;
             bulk += sc.bulkVolume[j] * W;

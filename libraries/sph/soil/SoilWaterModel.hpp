@@ -48,7 +48,8 @@ public:
     const Box<D>& domain() const override { return box_; }
     std::string statistics() const override {
         std::ostringstream o;
-        o << "Neighbour list: " << liqList_.builds() << " builds (skin " << s_.neighbourSkin << " of the support)\n";
+        o << "Neighbour list: " << liqList_.builds() << " builds (skin " << s_.neighbourSkin << " of the support), "
+          << fixedBuilds_ << " of the solid and wall neighbours\n";
         return o.str();
     }
 
@@ -255,6 +256,16 @@ private:
             auto g = w_.h;
             for (std::size_t k = 0; k < order.size(); ++k) g[k] = w_.h[order[k]];
             w_.h.swap(g);
+            // The fixed neighbours move with their liquid particle: no rebuild.
+            if (fixedX0_.size() == order.size()) {
+                liqSolid_.permuteQueries(order);
+                liqWall_.permuteQueries(order);
+                auto x0 = fixedX0_;
+                auto h0 = fixedH0_;
+                for (std::size_t k = 0; k < order.size(); ++k) { x0[k] = fixedX0_[order[k]]; h0[k] = fixedH0_[order[k]]; }
+                fixedX0_.swap(x0);
+                fixedH0_.swap(h0);
+            }
             liqCells_.build(L.x);
         }
         {
@@ -263,7 +274,7 @@ private:
             const Real hm = hMax_;
             const bool renumbered = reorder && s_.reorderInterval > 0 && index % s_.reorderInterval == 0;
             liqList_.update(L.x, [&](std::size_t i) { return K::supportFactor * Real(0.5) * (w_.h[i] + hm); }, renumbered || !reorder);
-            updateFixedNeighbours(p, renumbered || !reorder);
+            updateFixedNeighbours(p, !reorder);
         }
     }
 
@@ -289,6 +300,7 @@ private:
         auto radius = [&](std::size_t i) { return half * (w_.h[i] + h0_) + skin; };
         liqSolid_.build(L.x, p.solid.x, solidCells_, radius);
         liqWall_.build(L.x, p.wall.x, wallCells_, radius);
+        ++fixedBuilds_;
     }
 
     void pressures(Particles<D>& p) {
@@ -376,6 +388,7 @@ private:
     CrossList<D> liqSolid_, liqWall_;  // fixed neighbours of the liquid (updateFixedNeighbours)
     std::vector<Vec<D>> fixedX0_;
     std::vector<Real> fixedH0_;
+    long fixedBuilds_ = 0;
     VerletList<D> liqList_;
     soil::SolidConstants sc_;
     soil::LiquidWork<D> w_;
