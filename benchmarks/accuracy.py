@@ -17,10 +17,13 @@ import run as bench
 
 ROOT = bench.ROOT
 OUT = bench.OUT
-SCHEMES = {"WendlandC2": [], "cubicSpline": [("system/sphSchemes", "kernel", "cubicSpline")]}
-
-
 CASES = ("dam break", "Poiseuille", "falling head")
+# Scheme choices: the kernel, and the density method (summation instead of the
+# continuity equation; the falling-head case has its own density model in the
+# soil, so it runs the kernels only). Precision: the solvers are double only.
+SCHEMES = {"WendlandC2": ([], CASES),
+           "cubicSpline": ([("system/sphSchemes", "kernel", "cubicSpline")], CASES),
+           "WendlandC2-summation": ([("system/sphSchemes", "densityMethod", "summation")], ("dam break", "Poiseuille"))}
 
 
 def wall(case, solver="liquidSph"):
@@ -81,8 +84,8 @@ def main(only=()):
         rows = [dict(r, resolution=int(r["resolution"]), wall_s=float(r["wall_s"]), error=float(r["error"]),
                      error2=float(r["error2"]) if r["error2"] else "")
                 for r in csv.DictReader(open(path)) if r["case"] not in only]
-    run_ = lambda c: not only or c in only
-    for scheme, edits in SCHEMES.items():
+    for scheme, (edits, cases) in SCHEMES.items():
+        run_ = lambda c: (not only or c in only) and c in cases
         if run_("dam break"):
             for n in (25, 50, 100):
                 rows.append(dam_break(scheme, edits, n)); print(rows[-1], flush=True)
@@ -115,6 +118,8 @@ def main(only=()):
                             (axes[2], "falling head", "|K/K_input - 1|")):
         for scheme in SCHEMES:
             pts = [(r["wall_s"], r["error"]) for r in rows if r["case"] == case and r["scheme"] == scheme]
+            if not pts:
+                continue
             ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=scheme)
         ax.set_xlabel("wall time [s], 2 threads")
         ax.set_ylabel(label)

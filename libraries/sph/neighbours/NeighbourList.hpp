@@ -95,6 +95,12 @@ public:
     }
 
     std::size_t size() const { return count_.size(); }
+    // All listed pairs (each counted from both sides).
+    double pairs() const {
+        double n = 0;
+        for (const std::uint32_t c : count_) n += c;
+        return n;
+    }
     std::uint32_t count(std::size_t i) const { return count_[i]; }
 
     // Calls f(j, xij, r2) for every listed neighbour of i (no distance test left).

@@ -40,6 +40,8 @@ public:
         }
         // The pair loops get this step's exact pairs: no kernel evaluations wasted on the skin.
         if (skin_ > 0) exact_.selectWithin(wide_, x, x, r_);
+        pairSum_ += (skin_ > 0 ? exact_ : wide_).pairs();
+        particleSteps_ += double(x.size());
         return rebuild;
     }
 
@@ -85,6 +87,8 @@ public:
     }
 
     long builds() const { return builds_; }
+    // Mean number of neighbours per particle over the updates (for ns per interaction).
+    double meanNeighbours() const { return particleSteps_ > 0 ? pairSum_ / particleSteps_ : 0; }
 
 private:
     Real maxDisplacement2(const std::vector<Vec<D>>& x) const {
@@ -103,6 +107,7 @@ private:
     Real skin_ = 0, r_ = 0;
     bool perParticle_ = false;
     long builds_ = 0;
+    double pairSum_ = 0, particleSteps_ = 0;
 };
 
 }  // namespace sph

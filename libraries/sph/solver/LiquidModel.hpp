@@ -34,7 +34,8 @@ public:
     const Box<D>& domain() const override { return box_; }
     std::string statistics() const override {
         std::ostringstream o;
-        o << "Neighbour list: " << liqPairs_.builds() << " builds (skin " << s_.neighbourSkin << " of the support)\n";
+        o << "Neighbour list: " << liqPairs_.builds() << " builds (skin " << s_.neighbourSkin << " of the support), mean "
+          << liqPairs_.meanNeighbours() << " liquid neighbours per particle\n";
         return o.str();
     }
 
