@@ -63,11 +63,12 @@ def solve(case, threads, solver="liquidSph"):
     compute = sum(float(s) for name, s in re.findall(r"^    ([a-z ]+?)\s+([0-9.]+) s", log, re.M) if name.strip() in COMPUTE)
     mem = float(re.search(r"Peak memory ([0-9.]+) MiB", log).group(1))
     r = dict(particles=n, total=total, steps=steps, wall_s=wall, compute_s=compute,
-             particle_steps_per_s=n * steps / compute, peak_MiB=mem, bytes_per_particle=mem * 1048576 / total)
+             particle_steps_per_s=n * steps / compute if compute > 0 else float("nan"),  # nan: below the timers' 0.01 s
+             peak_MiB=mem, bytes_per_particle=mem * 1048576 / total)
     # liquidSph reports its mean liquid neighbour count: wall time per liquid pair
     # interaction (wall pairs not counted), as the idealised pass counts it.
     m = re.search(r"mean ([0-9.e+]+) liquid neighbours per particle", log)
-    if m and float(m.group(1)) > 0:
+    if m and float(m.group(1)) > 0 and compute > 0:
         r["ns_per_interaction"] = 1e9 * compute / (n * steps * float(m.group(1)))
     return r
 

@@ -43,8 +43,8 @@ public:
         const long N = long(count_.size());
 #pragma omp parallel for schedule(static)
         for (long i = 0; i < N; ++i) {
-            std::uint32_t* j = &j_[std::size_t(i) * (cap_ + 1)];
-            std::uint8_t* im = &image_[std::size_t(i) * (cap_ + 1)];
+            std::uint32_t* j = &j_[start_[i]];
+            std::uint8_t* im = &image_[start_[i]];
             for (std::uint32_t a = 1, n = count_[i]; a < n; ++a) {
                 const std::uint32_t jv = j[a];
                 const std::uint8_t iv = im[a];
@@ -58,19 +58,24 @@ public:
 
     // The pairs of `wide` (built on the same positions for a larger radius) that
     // are now closer than r, in wide's order: a Verlet list's exact pairs of this step.
+    // Rows are packed to wide's counts, not its fixed stride: the pair loops
+    // stream this list twice a step, and at 1e6 particles that traffic shows.
     void selectWithin(const NeighbourList& wide, const std::vector<Vec<D>>& xq, const std::vector<Vec<D>>& x, Real r) {
         images_ = wide.images_;
         cap_ = wide.cap_;
         const std::size_t N = wide.count_.size();
         count_.resize(N);
-        j_.resize(wide.j_.size());
-        image_.resize(images_.any() ? wide.image_.size() : 0);
+        start_.resize(N + 1);
+        start_[0] = 0;
+        for (std::size_t i = 0; i < N; ++i) start_[i + 1] = start_[i] + wide.count_[i] + 1;  // + the spare slot
+        j_.resize(start_[N]);
+        image_.resize(images_.any() ? start_[N] : 0);
         const Real r2max = r * r;
         const long n = long(N);
 #pragma omp parallel for schedule(static)
         for (long i = 0; i < n; ++i) {
-            const std::size_t base = std::size_t(i) * (cap_ + 1);
-            const std::uint32_t* wj = &wide.j_[base];
+            const std::size_t base = start_[i];
+            const std::uint32_t* wj = &wide.j_[wide.start_[i]];
             std::uint32_t* oj = &j_[base];
             std::uint32_t c = 0;
             const std::uint32_t n = wide.count_[i];
@@ -83,7 +88,7 @@ public:
                 }
             } else {
                 std::uint8_t* oi = &image_[base];
-                const std::uint8_t* wi = &wide.image_[base];
+                const std::uint8_t* wi = &wide.image_[wide.start_[i]];
                 wide.forEach(std::size_t(i), xq, x, [&, k = std::uint32_t(0)](std::uint32_t j, const Vec<D>&, Real r2) mutable {
                     oj[c] = j;
                     oi[c] = wi[k++];
@@ -110,7 +115,7 @@ public:
     // The same for a list across two sets (buildCross): xij = queries[i] - targets[j].
     template <class F>
     void forEach(std::size_t i, const std::vector<Vec<D>>& queries, const std::vector<Vec<D>>& x, F&& f) const {
-        const std::size_t base = i * (cap_ + 1);
+        const std::size_t base = start_[i];
         const Vec<D> xi = queries[i];
         const std::uint32_t n = count_[i];
         if (!images_.any()) {  // no image shift to decode: the common, walled case
@@ -139,6 +144,8 @@ private:
         for (;;) {
             j_.resize(N * (cap_ + 1));  // one spare slot per particle for the branch-free append
             image_.resize(N * (cap_ + 1));
+            start_.resize(N + 1);
+            for (std::size_t i = 0; i <= N; ++i) start_[i] = i * (cap_ + 1);
             long overflow = 0;
 #pragma omp parallel for schedule(static) reduction(+ : overflow)
             for (long i = 0; i < long(N); ++i) {
@@ -165,6 +172,7 @@ private:
     std::uint32_t cap_ = D == 2 ? 48 : 160;
     PeriodicImages<D> images_;
     std::vector<std::uint32_t> count_, j_;
+    std::vector<std::size_t> start_;  // where row i begins in j_ and image_
     std::vector<std::uint8_t> image_;
 };
 
