@@ -7,6 +7,7 @@ Runs, on the built tree, with 1 and 2 OpenMP threads:
   - the idealised force pass (sphIdealPass), for the ratio in the same run;
   - cost growth: time per step per particle for N = 1e4 ... 1e6 (2D);
   - peak resident memory per particle.
+The short runs are each the fastest of three (a shared machine only slows a run).
 --full also runs the reference dam break to t = 0.8 s (the reference code: 321 s).
 --accuracy instead runs the run-time-against-error study (accuracy.py); with
 case names ("dam break", "Poiseuille", "falling head") only those are rerun.
@@ -73,6 +74,13 @@ def solve(case, threads, solver="liquidSph"):
     return r
 
 
+def best_of(case, threads, solver="liquidSph", reps=3):
+    """The fastest of a few runs: interference from the rest of a shared machine
+    only ever slows a run down (seen: the same 1e5-particle block at 4.8 and 5.5 M
+    particle-steps/s in two suites)."""
+    return min((solve(case, threads, solver) for _ in range(reps)), key=lambda r: r["compute_s"])
+
+
 def main(full):
     os.makedirs(WORK, exist_ok=True)
     os.makedirs(OUT, exist_ok=True)
@@ -85,11 +93,12 @@ def main(full):
                  [("system/controlDict", "endTime", "0.04"), ("system/controlDict", "writeInterval", "0.04")])
     for threads in (1, 2):
         for name, case, dim in (("damBreakReference 2D", ref, 2), ("damBreak 3D", d3, 3)):
-            r = solve(case, threads)
+            r = best_of(case, threads)
             rows.append(dict(benchmark=name, dim=dim, threads=threads, **r))
             print(rows[-1], flush=True)
-        ideal = run([os.path.join(BIN, "sphIdealPass"), "-passes", "400"], threads=threads)  # ~1-2 s: above the noise
-        m = re.search(r"particles (\d+) neighbours/particle ([0-9.]+) particle-steps/s ([0-9.e+]+) ns/interaction ([0-9.]+)", ideal)
+        pattern = r"particles (\d+) neighbours/particle ([0-9.]+) particle-steps/s ([0-9.e+]+) ns/interaction ([0-9.]+)"
+        m = max((re.search(pattern, run([os.path.join(BIN, "sphIdealPass"), "-passes", "400"], threads=threads))  # ~1-2 s each
+                 for _ in range(3)), key=lambda m: float(m.group(3)))
         rows.append(dict(benchmark="ideal force pass 2D", dim=2, threads=threads, particles=int(m.group(1)),
                          particle_steps_per_s=float(m.group(3)), ns_per_interaction=float(m.group(4))))
         print(rows[-1], flush=True)
@@ -104,12 +113,12 @@ def main(full):
                         ("system/controlDict", "deltaT", repr(1e-6)), ("system/controlDict", "endTime", repr(steps * 1e-6)),
                         ("system/controlDict", "writeInterval", repr(steps * 1e-6)), ("system/controlDict", "writeFormat", "binary"),
                         ("system/controlDict", "functions", "{}")])
-        r = solve(case, 2)
+        r = best_of(case, 2)
         rows.append(dict(benchmark="cost growth 2D", dim=2, threads=2, **r))
         print(rows[-1], flush=True)
     # What a scene does not use: the liquid-only dam break in the two-phase solver,
     # and a fixed soil skeleton against the same liquid without soil.
-    r = solve(ref, 2, "soilWaterSph")
+    r = best_of(ref, 2, "soilWaterSph")
     rows.append(dict(benchmark="damBreakReference 2D in soilWaterSph", dim=2, threads=2, **r))
     print(rows[-1], flush=True)
     soilEdits = [("system/fillDict", "dp", "0.0025"), ("system/fillDict", "regions/floor/max", "(0.2 0)"),
@@ -117,13 +126,13 @@ def main(full):
                  ("constant/domain", "max", "(0.2 0.3)"), ("system/controlDict", "endTime", "0.06"),
                  ("system/controlDict", "writeInterval", "0.06"), ("system/controlDict", "functions", "{}")]
     withSoil = prepare("soilLayer", os.path.join(ROOT, "tutorials/soilWaterSph/saturatedSoil"), soilEdits)
-    r = solve(withSoil, 2, "soilWaterSph")
+    r = best_of(withSoil, 2, "soilWaterSph")
     rows.append(dict(benchmark="saturated soil layer (fixed skeleton)", dim=2, threads=2, **r))
     print(rows[-1], flush=True)
     noSoil = prepare("soilLayerWithoutSoil", os.path.join(ROOT, "tutorials/soilWaterSph/saturatedSoil"),
                      soilEdits + [("system/fillDict", "regions/soil/porosity", "0.999")])
     os.remove(os.path.join(noSoil, "0", "solid"))  # the same liquid particles, no skeleton
-    r = solve(noSoil, 2, "soilWaterSph")
+    r = best_of(noSoil, 2, "soilWaterSph")
     rows.append(dict(benchmark="same liquid without soil", dim=2, threads=2, **r))
     print(rows[-1], flush=True)
     if full:
