@@ -23,7 +23,10 @@ CASES = ("dam break", "Poiseuille", "falling head")
 # soil, so it runs the kernels only). Precision: the solvers are double only.
 SCHEMES = {"WendlandC2": ([], CASES),
            "cubicSpline": ([("system/sphSchemes", "kernel", "cubicSpline")], CASES),
-           "WendlandC2-summation": ([("system/sphSchemes", "densityMethod", "summation")], ("dam break", "Poiseuille"))}
+           # Summation density only where there is no free surface: at one its kernel
+           # deficit pulls the surface particles together (the dam break at
+           # a/dp = 50 blew up at t = 0.5 s with it).
+           "WendlandC2-summation": ([("system/sphSchemes", "densityMethod", "summation")], ("Poiseuille",))}
 
 
 def wall(case, solver="liquidSph"):
