@@ -21,12 +21,16 @@ CASES = ("dam break", "Poiseuille", "falling head")
 # Scheme choices: the kernel, and the density method (summation instead of the
 # continuity equation; the falling-head case has its own density model in the
 # soil, so it runs the kernels only). Precision: the solvers are double only.
-SCHEMES = {"WendlandC2": ([], CASES),
-           "cubicSpline": ([("system/sphSchemes", "kernel", "cubicSpline")], CASES),
+# Every choice is set explicitly: the tutorials' own defaults differ (the
+# Poiseuille tutorial runs the cubic spline with summation density).
+CONTINUITY = ("system/sphSchemes", "densityMethod", "continuity")
+SCHEMES = {"WendlandC2": ([("system/sphSchemes", "kernel", "WendlandC2"), CONTINUITY], CASES),
+           "cubicSpline": ([("system/sphSchemes", "kernel", "cubicSpline"), CONTINUITY], CASES),
            # Summation density only where there is no free surface: at one its kernel
            # deficit pulls the surface particles together (the dam break at
            # a/dp = 50 blew up at t = 0.5 s with it).
-           "WendlandC2-summation": ([("system/sphSchemes", "densityMethod", "summation")], ("Poiseuille",))}
+           "WendlandC2-summation": ([("system/sphSchemes", "kernel", "WendlandC2"), ("system/sphSchemes", "densityMethod", "summation")],
+                                    ("Poiseuille",))}
 
 
 def wall(case, solver="liquidSph"):
