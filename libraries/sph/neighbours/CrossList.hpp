@@ -48,8 +48,6 @@ public:
         }
     }
 
-    bool empty(std::size_t i) const { return offset_[i] == offset_[i + 1]; }
-
     // The queries were renumbered: new query k is old query order[k]. The rows
     // move with them; their contents (target indices) stay valid.
     void permuteQueries(const std::vector<std::uint32_t>& order) {

@@ -26,13 +26,7 @@ public:
     // The same with a radius per particle, radiusOf(i) (per-particle smoothing lengths).
     template <class RadiusOf>
     void build(const std::vector<Vec<D>>& x, const CellList<D>& cells, RadiusOf&& radiusOf) {
-        fill<true>(x, x, cells, radiusOf);
-    }
-
-    // Neighbours among `targets` (the set `cells` was built on) of each point of
-    // `queries` within r: a list across two sets, e.g. walls and liquid.
-    void buildCross(const std::vector<Vec<D>>& queries, const std::vector<Vec<D>>& targets, const CellList<D>& cells, Real r) {
-        fill<false>(queries, targets, cells, [r](std::size_t) { return r; });
+        fill(x, x, cells, radiusOf);
     }
 
     // Puts each particle's neighbours in index order, so that sums over them do
@@ -106,13 +100,12 @@ public:
         for (const std::uint32_t c : count_) n += c;
         return n;
     }
-    std::uint32_t count(std::size_t i) const { return count_[i]; }
 
     // Calls f(j, xij, r2) for every listed neighbour of i (no distance test left).
     template <class F>
     void forEach(std::size_t i, const std::vector<Vec<D>>& x, F&& f) const { forEach(i, x, x, std::forward<F>(f)); }
 
-    // The same for a list across two sets (buildCross): xij = queries[i] - targets[j].
+    // The same with the query points given apart (selectWithin): xij = queries[i] - x[j].
     template <class F>
     void forEach(std::size_t i, const std::vector<Vec<D>>& queries, const std::vector<Vec<D>>& x, F&& f) const {
         const std::size_t base = start_[i];
@@ -134,7 +127,7 @@ public:
     }
 
 private:
-    template <bool Self, class RadiusOf>
+    template <class RadiusOf>
     void fill(const std::vector<Vec<D>>& xq, const std::vector<Vec<D>>& x, const CellList<D>& cells, RadiusOf&& radiusOf) {
         const Box<D>& box = cells.box();
         images_.setBox(box);
@@ -158,8 +151,7 @@ private:
                     const std::uint32_t slot = std::min(c, cap_);
                     j_[base + slot] = j;
                     image_[base + slot] = periodic ? images_.code(xq[i] - x[j] - xij) : PeriodicImages<D>::zero;
-                    if constexpr (Self) c += std::uint32_t((r2 < r2max) & (j != std::uint32_t(i)));
-                    else c += std::uint32_t(r2 < r2max);
+                    c += std::uint32_t((r2 < r2max) & (j != std::uint32_t(i)));
                 });
                 count_[i] = c;
                 if (c > cap_) ++overflow;
