@@ -26,7 +26,7 @@ public:
     // The same with a radius per particle, radiusOf(i) (per-particle smoothing lengths).
     template <class RadiusOf>
     void build(const std::vector<Vec<D>>& x, const CellList<D>& cells, RadiusOf&& radiusOf) {
-        fill(x, x, cells, radiusOf);
+        fill(x, cells, radiusOf);
     }
 
     // Puts each particle's neighbours in index order, so that sums over them do
@@ -54,7 +54,7 @@ public:
     // are now closer than r, in wide's order: a Verlet list's exact pairs of this step.
     // Rows are packed to wide's counts, not its fixed stride: the pair loops
     // stream this list twice a step, and at 1e6 particles that traffic shows.
-    void selectWithin(const NeighbourList& wide, const std::vector<Vec<D>>& xq, const std::vector<Vec<D>>& x, Real r) {
+    void selectWithin(const NeighbourList& wide, const std::vector<Vec<D>>& x, Real r) {
         images_ = wide.images_;
         cap_ = wide.cap_;
         const std::size_t N = wide.count_.size();
@@ -66,7 +66,8 @@ public:
         image_.resize(images_.any() ? start_[N] : 0);
         const Real r2max = r * r;
         const long n = long(N);
-#pragma omp parallel for schedule(static)
+        double total = 0;
+#pragma omp parallel for schedule(static) reduction(+ : total)
         for (long i = 0; i < n; ++i) {
             const std::size_t base = start_[i];
             const std::uint32_t* wj = &wide.j_[wide.start_[i]];
@@ -74,7 +75,7 @@ public:
             std::uint32_t c = 0;
             const std::uint32_t n = wide.count_[i];
             if (!images_.any()) {  // images are all zero: no image to copy
-                const Vec<D> xi = xq[i];
+                const Vec<D> xi = x[i];
                 for (std::uint32_t k = 0; k < n; ++k) {
                     const std::uint32_t j = wj[k];
                     oj[c] = j;  // branch-free: written always, kept if within r
@@ -83,33 +84,27 @@ public:
             } else {
                 std::uint8_t* oi = &image_[base];
                 const std::uint8_t* wi = &wide.image_[wide.start_[i]];
-                wide.forEach(std::size_t(i), xq, x, [&, k = std::uint32_t(0)](std::uint32_t j, const Vec<D>&, Real r2) mutable {
+                wide.forEach(std::size_t(i), x, [&, k = std::uint32_t(0)](std::uint32_t j, const Vec<D>&, Real r2) mutable {
                     oj[c] = j;
                     oi[c] = wi[k++];
                     c += std::uint32_t(r2 < r2max);
                 });
             }
             count_[i] = c;
+            total += c;
         }
+        total_ = total;
     }
 
     std::size_t size() const { return count_.size(); }
-    // All listed pairs (each counted from both sides).
-    double pairs() const {
-        double n = 0;
-        for (const std::uint32_t c : count_) n += c;
-        return n;
-    }
+    // All listed pairs (each counted from both sides), summed when the list was made.
+    double pairs() const { return total_; }
 
     // Calls f(j, xij, r2) for every listed neighbour of i (no distance test left).
     template <class F>
-    void forEach(std::size_t i, const std::vector<Vec<D>>& x, F&& f) const { forEach(i, x, x, std::forward<F>(f)); }
-
-    // The same with the query points given apart (selectWithin): xij = queries[i] - x[j].
-    template <class F>
-    void forEach(std::size_t i, const std::vector<Vec<D>>& queries, const std::vector<Vec<D>>& x, F&& f) const {
+    void forEach(std::size_t i, const std::vector<Vec<D>>& x, F&& f) const {
         const std::size_t base = start_[i];
-        const Vec<D> xi = queries[i];
+        const Vec<D> xi = x[i];
         const std::uint32_t n = count_[i];
         if (!images_.any()) {  // no image shift to decode: the common, walled case
             for (std::uint32_t k = 0; k < n; ++k) {
@@ -128,11 +123,11 @@ public:
 
 private:
     template <class RadiusOf>
-    void fill(const std::vector<Vec<D>>& xq, const std::vector<Vec<D>>& x, const CellList<D>& cells, RadiusOf&& radiusOf) {
+    void fill(const std::vector<Vec<D>>& x, const CellList<D>& cells, RadiusOf&& radiusOf) {
         const Box<D>& box = cells.box();
         images_.setBox(box);
         const bool periodic = images_.any();
-        const std::size_t N = xq.size();
+        const std::size_t N = x.size();
         count_.assign(N, 0);
         for (;;) {
             j_.resize(N * (cap_ + 1));  // one spare slot per particle for the branch-free append
@@ -140,22 +135,25 @@ private:
             start_.resize(N + 1);
             for (std::size_t i = 0; i <= N; ++i) start_[i] = i * (cap_ + 1);
             long overflow = 0;
-#pragma omp parallel for schedule(static) reduction(+ : overflow)
+            double total = 0;
+#pragma omp parallel for schedule(static) reduction(+ : overflow, total)
             for (long i = 0; i < long(N); ++i) {
                 std::uint32_t c = 0;
                 const std::size_t base = std::size_t(i) * (cap_ + 1);
                 const Real r = radiusOf(std::size_t(i)), r2max = r * r;
                 // Branch-free append: every candidate is written, the count
                 // advances only for a neighbour (the slot past the end is spare).
-                cells.forCandidates(xq[i], x, r, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
+                cells.forCandidates(x[i], x, r, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
                     const std::uint32_t slot = std::min(c, cap_);
                     j_[base + slot] = j;
-                    image_[base + slot] = periodic ? images_.code(xq[i] - x[j] - xij) : PeriodicImages<D>::zero;
+                    image_[base + slot] = periodic ? images_.code(x[i] - x[j] - xij) : PeriodicImages<D>::zero;
                     c += std::uint32_t((r2 < r2max) & (j != std::uint32_t(i)));
                 });
                 count_[i] = c;
+                total += c;
                 if (c > cap_) ++overflow;
             }
+            total_ = total;
             if (!overflow) return;
             cap_ *= 2;  // rare: a compressed region; rebuild with room
         }
@@ -165,6 +163,7 @@ private:
     PeriodicImages<D> images_;
     std::vector<std::uint32_t> count_, j_;
     std::vector<std::size_t> start_;  // where row i begins in j_ and image_
+    double total_ = 0;
     std::vector<std::uint8_t> image_;
 };
 

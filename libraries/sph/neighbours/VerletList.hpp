@@ -28,21 +28,16 @@ public:
 
     // Makes the list valid for positions x: rebuilds it when forced (the
     // particles were renumbered) or when the largest displacement since the
-    // last build exceeds skin/2. Returns true if it rebuilt.
+    // last build exceeds skin/2, then selects this step's exact pairs (no
+    // kernel evaluations wasted on the skin). Returns true if it rebuilt.
     bool update(const std::vector<Vec<D>>& x, bool force) {
-        const bool rebuild = force || x.size() != x0_.size() || maxDisplacement2(x) * 4 > skin_ * skin_;
-        if (rebuild) {
-            cells_.build(x);
-            wide_.build(x, cells_, r_ + skin_);
-            wide_.sortByIndex();
-            x0_ = x;  // a wrap across a periodic face shows as a displacement of a period: rebuilt next step
-            ++builds_;
-        }
-        // The pair loops get this step's exact pairs: no kernel evaluations wasted on the skin.
-        if (skin_ > 0) exact_.selectWithin(wide_, x, x, r_);
+        const Real r = r_;
+        const bool rebuilt = rebuildIfNeeded(x, [r](std::size_t) { return r; }, force);
+        perParticle_ = false;
+        if (skin_ > 0) exact_.selectWithin(wide_, x, r_);
         pairSum_ += (skin_ > 0 ? exact_ : wide_).pairs();
         particleSteps_ += double(x.size());
-        return rebuild;
+        return rebuilt;
     }
 
     // The cells of the last build (cell size r + skin), for lists of other sets against these particles.
@@ -56,29 +51,8 @@ public:
     // test each pair's own support.
     template <class RadiusOf>
     bool update(const std::vector<Vec<D>>& x, RadiusOf&& radiusOf, bool force) {
-        const long N = long(x.size());
-        bool rebuild = force || x.size() != x0_.size();
-        if (!rebuild) {
-            Real d2 = 0, grow = 0;
-#pragma omp parallel for schedule(static) reduction(max : d2, grow)
-            for (long i = 0; i < N; ++i) {
-                d2 = std::max(d2, (x[i] - x0_[i]).squaredNorm());
-                grow = std::max(grow, radiusOf(std::size_t(i)) - radius0_[i]);
-            }
-            rebuild = 2 * std::sqrt(d2) + grow > skin_;
-        }
         perParticle_ = true;
-        if (!rebuild) return false;
-        radius0_.resize(N);
-#pragma omp parallel for schedule(static)
-        for (long i = 0; i < N; ++i) radius0_[i] = radiusOf(std::size_t(i));
-        cells_.build(x);
-        const Real skin = skin_;
-        wide_.build(x, cells_, [&](std::size_t i) { return radius0_[i] + skin; });
-        wide_.sortByIndex();
-        x0_ = x;
-        ++builds_;
-        return true;
+        return rebuildIfNeeded(x, radiusOf, force);
     }
 
     template <class F>
@@ -91,12 +65,34 @@ public:
     double meanNeighbours() const { return particleSteps_ > 0 ? pairSum_ / particleSteps_ : 0; }
 
 private:
-    Real maxDisplacement2(const std::vector<Vec<D>>& x) const {
+    // A pair not listed was at least radius_i(build) + skin apart; it is now
+    // closer than radius_i(now) only if 2 max|dx| + max_i (radius_i now -
+    // radius_i at the build) > skin (a wrap across a periodic face shows as a
+    // displacement of a period).
+    template <class RadiusOf>
+    bool rebuildIfNeeded(const std::vector<Vec<D>>& x, RadiusOf&& radiusOf, bool force) {
         const long N = long(x.size());
-        Real m = 0;
-#pragma omp parallel for schedule(static) reduction(max : m)
-        for (long i = 0; i < N; ++i) m = std::max(m, (x[i] - x0_[i]).squaredNorm());
-        return m;
+        bool rebuild = force || x.size() != x0_.size();
+        if (!rebuild) {
+            Real d2 = 0, grow = 0;
+#pragma omp parallel for schedule(static) reduction(max : d2, grow)
+            for (long i = 0; i < N; ++i) {
+                d2 = std::max(d2, (x[i] - x0_[i]).squaredNorm());
+                grow = std::max(grow, radiusOf(std::size_t(i)) - radius0_[i]);
+            }
+            rebuild = 2 * std::sqrt(d2) + grow > skin_;
+        }
+        if (!rebuild) return false;
+        radius0_.resize(N);
+#pragma omp parallel for schedule(static)
+        for (long i = 0; i < N; ++i) radius0_[i] = radiusOf(std::size_t(i));
+        cells_.build(x);
+        const Real skin = skin_;
+        wide_.build(x, cells_, [&](std::size_t i) { return radius0_[i] + skin; });
+        wide_.sortByIndex();
+        x0_ = x;
+        ++builds_;
+        return true;
     }
 
     CellList<D> cells_;

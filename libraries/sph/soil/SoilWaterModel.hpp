@@ -250,21 +250,23 @@ private:
         }
         hMax_ = hMax;
         liqCells_.build(L.x);
-        if (reorder && s_.reorderInterval > 0 && index % s_.reorderInterval == 0) {
+        const bool renumber = reorder && s_.reorderInterval > 0 && index % s_.reorderInterval == 0;
+        if (renumber) {
             const auto order = liqCells_.order();
             L.permute(order);
-            auto g = w_.h;
-            for (std::size_t k = 0; k < order.size(); ++k) g[k] = w_.h[order[k]];
-            w_.h.swap(g);
+            // New particle k is old order[k]: what is stored per particle follows.
+            auto follow = [&order](auto& v) {
+                auto g = v;
+                for (std::size_t k = 0; k < order.size(); ++k) g[k] = v[order[k]];
+                v.swap(g);
+            };
+            follow(w_.h);
             // The fixed neighbours move with their liquid particle: no rebuild.
             if (fixedX0_.size() == order.size()) {
                 liqSolid_.permuteQueries(order);
                 liqWall_.permuteQueries(order);
-                auto x0 = fixedX0_;
-                auto h0 = fixedH0_;
-                for (std::size_t k = 0; k < order.size(); ++k) { x0[k] = fixedX0_[order[k]]; h0[k] = fixedH0_[order[k]]; }
-                fixedX0_.swap(x0);
-                fixedH0_.swap(h0);
+                follow(fixedX0_);
+                follow(fixedH0_);
             }
             liqCells_.build(L.x);
         }
@@ -272,8 +274,7 @@ private:
             // One Verlet list for the liquid-liquid loops (water content,
             // continuity, forces); each pair still checks its own (h_i + h_j)/2.
             const Real hm = hMax_;
-            const bool renumbered = reorder && s_.reorderInterval > 0 && index % s_.reorderInterval == 0;
-            liqList_.update(L.x, [&](std::size_t i) { return K::supportFactor * Real(0.5) * (w_.h[i] + hm); }, renumbered || !reorder);
+            liqList_.update(L.x, [&](std::size_t i) { return K::supportFactor * Real(0.5) * (w_.h[i] + hm); }, renumber || !reorder);
             updateFixedNeighbours(p, !reorder);
         }
     }
@@ -282,7 +283,7 @@ private:
     // support 2 (h_i + h0)/2, listed for that radius plus the skin. The solid
     // and the walls are fixed, so the lists hold while max_i (|x_i - x_i at the
     // build| + (h_i - h_i at the build)) <= skin (for the Wendland and cubic
-    // support 2h); renumbering the liquid rebuilds them.
+    // support 2h); when the liquid is renumbered their rows move with it.
     void updateFixedNeighbours(Particles<D>& p, bool force) {
         const auto& L = p.liquid;
         const long N = static_cast<long>(L.size());
