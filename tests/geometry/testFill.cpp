@@ -280,6 +280,32 @@ TEST_CASE("fill: STL bodies (3D) via VTK", "[geometry]") {
                       Contains("needs a 3D case"));
 }
 
+TEST_CASE("fill: jitter moves each particle inside its lattice cell and is reproducible", "[geometry]") {
+    const std::string box = "dimension 2; dp 0.1; regions { w { shape box; min (0 0); max (1 2); phase liquid; mode fill; ";
+    const auto lattice = fill<2>(box + "} }").particles.liquid;
+    const auto a = fill<2>(box + "jitter 0.2; } }").particles.liquid;
+    const auto b = fill<2>(box + "jitter 0.2; } }").particles.liquid;
+    const auto c = fill<2>(box + "jitter 0.2; jitterSeed 5; } }").particles.liquid;
+    REQUIRE(a.size() == lattice.size());
+    Real maxShift = 0, meanShift = 0, sameAsC = 0;
+    sph::Vec<2> meanOffset = sph::Vec<2>::Zero();
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        const sph::Vec<2> d = a.x[k] - lattice.x[k];
+        maxShift = std::max(maxShift, d.cwiseAbs().maxCoeff());
+        meanShift += d.cwiseAbs().sum() / (2 * a.size());
+        meanOffset += d / a.size();
+        CHECK(a.x[k] == b.x[k]);             // the same seed gives the same particles
+        if (a.x[k] == c.x[k]) ++sameAsC;
+        CHECK(a.m[k] == lattice.m[k]);       // mass and state are the lattice point's
+        CHECK(a.p[k] == lattice.p[k]);
+    }
+    CHECK(maxShift <= 0.2 * 0.1);
+    CHECK(maxShift > 0.19 * 0.1);             // uniform in [-0.2 dp, 0.2 dp]: 400 draws reach its end
+    CHECK(meanShift == Approx(0.1 * 0.1).epsilon(0.1));  // mean |u| of U(-a, a) is a/2
+    CHECK(meanOffset.norm() < 0.2 * 0.1 * 0.1);          // no drift of the region as a whole
+    CHECK(sameAsC == 0);                      // another seed gives other positions
+}
+
 TEST_CASE("fill: input errors name the line and the choices", "[geometry]") {
     auto err = [](const std::string& body, int dim = 2) -> std::string {
         try {
@@ -320,6 +346,12 @@ TEST_CASE("fill: input errors name the line and the choices", "[geometry]") {
     CHECK_THAT(err("dimension 2; dp 0.1; regions { a { shape box; min (0 0); max (1 1); phase solid; " + soil + " mode fill; fields { tag 1; } } "
                    "b { shape box; min (2 0); max (3 1); phase solid; " + soil + " mode fill; } }"),
                Contains("region 'b'") && Contains("same fields"));
+    CHECK_THAT(err("dimension 2; dp 0.1; regions { a { shape box; min (0 0); max (1 1); phase liquid; mode fill; jitter 0.5; } }"),
+               Contains("jitter") && Contains("[0, 0.5)"));
+    CHECK_THAT(err("dimension 2; dp 0.1; regions { a { shape box; min (0 0); max (1 1); phase wall; mode fill; jitter 0.1; } }"),
+               Contains("only for liquid and solid"));
+    CHECK_THAT(err("dimension 2; dp 0.1; regions { a { shape box; min (0 0); max (1 1); phase liquid; mode fill; jitterSeed 3; } }"),
+               Contains("needs jitter"));
     CHECK_THAT(err("dimension 3; dp 0.1; regions { a { shape cylinder; centre (0 0 0); radius 1; length 1; phase liquid; mode fill; } }", 3),
                Contains("axis"));
 }

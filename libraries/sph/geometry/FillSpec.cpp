@@ -51,6 +51,18 @@ RegionSpec readRegion(const Dictionary& r, const std::string& name, int dim) {
         if (s.phase != Phase::liquid) r.fail("poreWater", "is only for liquid regions");
         s.spreadPoreWater = r.getWord("poreWater", {"lattice", "spread"}) == "spread";
     }
+    if (r.found("jitter")) {
+        if (s.phase == Phase::wall) r.fail("jitter", "is only for liquid and solid regions (walls stay on their lattice)");
+        s.jitter = r.get<double>("jitter");
+        if (!(s.jitter >= 0 && s.jitter < 0.5))
+            r.fail("jitter", "must be in [0, 0.5) (a fraction of dp: every particle stays inside its lattice cell)");
+    }
+    if (r.found("jitterSeed")) {
+        if (!r.found("jitter")) r.fail("jitterSeed", "needs jitter");
+        const int seed = r.get<int>("jitterSeed");
+        if (seed < 0) r.fail("jitterSeed", "must be >= 0");
+        s.jitterSeed = static_cast<unsigned>(seed);
+    }
     s.velocity = r.getOrDefault<std::vector<double>>("velocity", std::vector<double>(dim, 0.0));
     if (int(s.velocity.size()) != dim)
         r.fail("velocity", "expected " + std::to_string(dim) + " components (the case is " + std::to_string(dim) +

@@ -27,6 +27,10 @@ struct RegionSpec {
     // the soil's points, mass n rho dp^D) or spread (particles of the free water's
     // mass rho dp^D on a lattice stretched by n^(-1/D), as water that seeped in)
     bool spreadPoreWater = false;
+    // a random displacement of up to jitter*dp per component (liquid and solid),
+    // so that a lattice's perfect symmetry does not persist as an artificial state
+    Real jitter = 0;
+    unsigned jitterSeed = 1;
     std::vector<double> velocity;    // `dimension` components
     SoilSpec soil;                   // solid only: sets density, mass and the soil fields
     std::vector<std::pair<std::string, Real>> fields;  // extra per-particle scalars (`fields { }`)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <iterator>
 #include <map>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
@@ -201,6 +202,7 @@ FillResult<D> fillRegions(const FillSpec& spec, const FillEnvironment<D>& env) {
         const bool wall = r.mode == FillMode::wallLayers;
         RegionReport rep{r.name, r.shape, r.phase, r.mode};
         rep.conversion = conversions[i];
+        rep.jitter = r.jitter;
         const std::size_t first = pts.size();
         std::size_t candidates = 0;
         forEachLatticePoint<D>(wall ? s.wallBounds(thickness) : s.fillBounds(), dp, [&](const LatticeKey& k, const Vec<D>& x) {
@@ -260,6 +262,23 @@ FillResult<D> fillRegions(const FillSpec& spec, const FillEnvironment<D>& env) {
         rep.final = rep.final - set.size() + (pts.size() - before);
     }
 
+    // One generator per region, so that a region's jitter does not depend on
+    // the others. The hydrostatic pressure stays that of the lattice point: the
+    // difference, at most jitter rho0 |g| dp, is far below the EOS's noise.
+    std::vector<std::mt19937> jitterRng;
+    for (std::size_t i = 0; i < spec.regions.size(); ++i)
+        jitterRng.emplace_back(static_cast<std::mt19937::result_type>(spec.regions[i].jitterSeed * 7919u + i));
+    auto jittered = [&](const FillPoint<D>& q) {
+        const RegionSpec& r = spec.regions[q.region];
+        Vec<D> x = q.x;
+        if (r.jitter > 0)
+            for (int d = 0; d < D; ++d) {
+                const Real u = (Real(jitterRng[q.region]()) + Real(0.5)) / Real(4294967296.0);  // (0, 1)
+                x[d] += r.jitter * dp * (2 * u - 1);
+            }
+        return x;
+    };
+
     Label nextId = 0;
     const Real volume = std::pow(dp, D);
     for (Phase ph : allPhases) {
@@ -275,7 +294,7 @@ FillResult<D> fillRegions(const FillSpec& spec, const FillEnvironment<D>& env) {
             const RegionSpec& r = spec.regions[q.region];
             if (!q.alive || r.phase != ph) continue;
             set.id[k] = nextId++;
-            set.x[k] = q.x;
+            set.x[k] = jittered(q);
             for (int d = 0; d < D; ++d) set.v[k][d] = r.velocity[d];
             set.a[k] = Vec<D>::Zero();
             set.rho[k] = q.rho;

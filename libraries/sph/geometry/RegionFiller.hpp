@@ -35,6 +35,7 @@ struct RegionReport {
     std::size_t replaced = 0;  // earlier particles it removed
     std::size_t final = 0;     // of its particles, those no later region removed
     std::size_t inSoil = 0;    // liquid: of the final ones, those in soil
+    Real jitter = 0;           // the region's jitter, a fraction of dp
     std::size_t spreadFrom = 0, spreadTo = 0;  // liquid with poreWater spread: lattice points -> particles
     std::optional<PermeabilityConversion> conversion = std::nullopt;  // solid given by intrinsicPermeability
 };

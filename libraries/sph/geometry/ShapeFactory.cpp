@@ -10,7 +10,7 @@ namespace sph {
 
 const std::vector<std::string>& commonRegionKeys() {
     static const std::vector<std::string> keys = [] {
-        std::vector<std::string> k{"shape", "phase", "mode", "keep", "velocity", "density", "hydrostatic", "poreWater", "fields"};
+        std::vector<std::string> k{"shape", "phase", "mode", "keep", "velocity", "density", "hydrostatic", "poreWater", "jitter", "jitterSeed", "fields"};
         k.insert(k.end(), soilKeys().begin(), soilKeys().end());  // checked against the phase in FillSpec.cpp
         return k;
     }();

@@ -64,6 +64,7 @@ void printSummary(const std::vector<RegionReport>& regions) {
         if (removed) std::cout << "  (" << removed << " of " << r.placed << " replaced by later regions)";
         if (r.inSoil) std::cout << "  (" << r.inSoil << " in soil: density n rho)";
         if (r.spreadFrom) std::cout << "  (pore water spread: " << r.spreadFrom << " lattice points -> " << r.spreadTo << " particles)";
+        if (r.jitter > 0) std::cout << "  (jitter " << r.jitter << " dp)";
         if (r.final == 0) std::cout << "  WARNING: nothing left of this region";
         std::cout << "\n";
     }
