@@ -70,18 +70,21 @@ def main():
         late = (st > 0.5 * st[-1]) & (np.interp(st, t, z) > 5 * dp)
         theta_front = float(np.mean(theta_box[late] * sand_depth / np.interp(st[late], t, z))) if late.any() else float("nan")
         lines.append(f"\n## {perm}, suction {suction} (Green-Ampt wetting-front head {r['hf']:.4g} m); theta behind the front {theta_front:.3f}")
-        lines.append("#  t[s]   z[mm]  z_GA(n)[mm]  err   z_GA(theta)[mm]  err")
-        errs_n, errs_t = [], []
-        for tk in np.arange(1.0, t[-1] + 1e-9, 1.0):
+        lines.append("#  t[s]   z[mm]  z_GA(n)[mm]   err    z_GA(theta)[mm]  err")
+        for tk in np.concatenate(([0.25, 0.5, 0.75], np.arange(1.0, t[-1] + 1e-9, 1.0))):
             zk = float(np.interp(tk, t, z))
             ga_n = green_ampt_depth(tk, K, n, H0, r["hf"])
             ga_t = green_ampt_depth(tk, K, theta_front, H0, r["hf"])
-            en, et = zk / ga_n - 1, zk / ga_t - 1
-            if zk > 5 * dp:
-                errs_n.append(abs(en)); errs_t.append(abs(et))
-            lines.append(f"{tk:6.1f}  {1e3 * zk:6.2f}  {1e3 * ga_n:8.2f}  {100 * en:+6.1f} %  {1e3 * ga_t:8.2f}  {100 * et:+6.1f} %")
+            lines.append(f"{tk:6.2f}  {1e3 * zk:6.2f}  {1e3 * ga_n:8.2f}  {100 * (zk / ga_n - 1):+6.1f} %  "
+                         f"{1e3 * ga_t:8.2f}  {100 * (zk / ga_t - 1):+6.1f} %")
+        # The target is judged on every record (writeInterval of the function object), not only the rows above.
+        deep = (z > 5 * dp) & (t > 0)
+        errs_n = [abs(zk / green_ampt_depth(tk, K, n, H0, r["hf"]) - 1) for tk, zk in zip(t[deep], z[deep])]
+        errs_t = [abs(zk / green_ampt_depth(tk, K, theta_front, H0, r["hf"]) - 1) for tk, zk in zip(t[deep], z[deep])]
+        t5 = float(t[deep][0]) if deep.any() else float("nan")
+        lines.append(f"# z > 5 dp from t = {t5:.2f} s; {int(deep.sum())} records judged")
         worst[(perm, suction)] = (max(errs_n, default=float("nan")), max(errs_t, default=float("nan")), float(z[-1]))
-    lines.append("\n# summary: max |z/z_GA - 1| once z > 5 dp (dTheta = n; dTheta = theta behind the front), final depth")
+    lines.append("\n# summary: max |z/z_GA - 1| over every record once z > 5 dp (dTheta = n; dTheta = theta behind the front), final depth")
     for (perm, suction), (en, et, zf) in worst.items():
         lines.append(f"# {perm:19s} {suction:6s}  {100 * en:5.1f} %  {100 * et:5.1f} %   z = {1e3 * zf:.1f} mm")
     if all(k in worst for k in VARIANTS):
