@@ -29,6 +29,29 @@ struct Box {
         }
         return any;
     }
+    // Open-boundary buffer (soilWaterSph): the liquid within this distance of an
+    // outflow face is held at p = 0 and moves with the flow just inside it, so
+    // the liquid at the outlet keeps a full kernel support.
+    Real outflowBuffer = 0;
+    // Whether x lies in the buffer; if so, mirror holds x reflected across the
+    // buffer's inner plane (where the velocity is read).
+    bool inOutflowBuffer(const Vec<D>& x, Vec<D>& mirror) const {
+        if (outflowBuffer <= 0) return false;
+        for (int d = 0; d < D; ++d) {
+            if (periodic[d]) continue;
+            if (outflow[2 * d] && x[d] < lo[d] + outflowBuffer) {
+                mirror = x;
+                mirror[d] = 2 * (lo[d] + outflowBuffer) - x[d];
+                return true;
+            }
+            if (outflow[2 * d + 1] && x[d] > hi[d] - outflowBuffer) {
+                mirror = x;
+                mirror[d] = 2 * (hi[d] - outflowBuffer) - x[d];
+                return true;
+            }
+        }
+        return false;
+    }
     bool contains(const Vec<D>& x) const {
         for (int d = 0; d < D; ++d)
             if (!periodic[d] && (x[d] < lo[d] || x[d] > hi[d])) return false;

@@ -77,6 +77,7 @@ public:
             pressures(p);
             wallState(p);
             forces(p);
+            outletVelocities(L);
         } else {
             wallState(p);
         }
@@ -126,6 +127,7 @@ public:
         {
             typename Timers::Scope t(this->timers_, "integration");
             kick(L, Real(0.5) * dt);
+            outletVelocities(L);
         }
     }
 
@@ -137,6 +139,7 @@ private:
         const long N = static_cast<long>(L.size());
 #pragma omp parallel for schedule(static)
         for (long i = 0; i < N; ++i) {
+            if (inBuffer(i)) continue;  // moved by the flow inside (outletVelocities)
             const Real bt = beta[i] * tau;
             if (bt < Real(1e-12)) { L.v[i] += tau * L.a[i]; continue; }
             const Real e = std::exp(-bt);
@@ -230,6 +233,67 @@ private:
                                     sp_.minPorosity, sp_.porosityCorrection, L.field("dragRate"));
         L.field("porosity") = w_.porosity;
         if (unsaturated()) partialSaturation(p);
+        markOutletBuffer(L);
+    }
+
+    // The outflow buffer (constant/domain outflowBuffer): the liquid within it
+    // is held at p = 0, the outlet's pressure, at the rest density, and moves
+    // with the velocity of the liquid at its mirror point inside (a Shepard
+    // average over the liquid outside the buffer). The liquid at the outlet then
+    // keeps a full kernel support: without it the truncated support read as
+    // drained pores (theta < n, p floored at 0) over a kernel radius, half the
+    // sample at n = 0.1 (docs/theory.md).
+    bool inBuffer(std::size_t i) const { return !buffer_.empty() && buffer_[i]; }
+    void markOutletBuffer(const ParticleSet<D>& L) {
+        if (box_.outflowBuffer <= 0) return;
+        buffer_.assign(L.size(), 0);
+        mirror_.resize(L.size());
+        for (std::size_t i = 0; i < L.size(); ++i) buffer_[i] = box_.inOutflowBuffer(L.x[i], mirror_[i]);
+    }
+    // Shepard average of f over the liquid outside the buffer, at buffer particle i's mirror point.
+    template <class F, class T>
+    bool atMirror(const ParticleSet<D>& L, std::size_t i, F&& f, T& out) const {
+        Real sumW = 0;
+        T sum = out * Real(0);
+        const Real hi = w_.h[i];
+        liqCells_.forNeighbours(mirror_[i], L.x, K::supportFactor * Real(0.5) * (hi + hMax_), [&](std::uint32_t j, const Vec<D>&, Real r2) {
+            if (buffer_[j]) return;
+            const Real h = Real(0.5) * (hi + w_.h[j]);
+            if (r2 >= K::supportFactor * K::supportFactor * h * h) return;
+            const Real W = L.m[j] / L.rho[j] * K::W(std::sqrt(r2), h);
+            sumW += W;
+            sum += W * f(j);
+        });
+        if (sumW > 0) out = sum / sumW;
+        return sumW > 0;
+    }
+    void outletVelocities(ParticleSet<D>& L) {
+        if (buffer_.empty()) return;
+        const long N = static_cast<long>(L.size());
+        std::vector<Vec<D>> v(L.v);
+#pragma omp parallel for schedule(static)
+        for (long i = 0; i < N; ++i)
+            if (buffer_[i]) atMirror(L, i, [&](std::uint32_t j) { return L.v[j]; }, v[i]);
+        L.v.swap(v);
+    }
+    // p = 0 at the buffer's inner plane: a buffer particle takes minus the
+    // pressure at its mirror point, so a linear pressure profile runs on through
+    // the plane (a flat p = 0 in the buffer cut the gradient over the last
+    // kernel radius: K 2-4 % low). Its density is the rest density: the
+    // volumes m/rho of the sums tile space.
+    void outletPressures(ParticleSet<D>& L) {
+        if (buffer_.empty()) return;
+        const long N = static_cast<long>(L.size());
+        std::vector<Real> p(L.p);
+#pragma omp parallel for schedule(static)
+        for (long i = 0; i < N; ++i) {
+            if (!buffer_[i]) continue;
+            Real pm = 0;
+            atMirror(L, i, [&](std::uint32_t j) { return L.p[j]; }, pm);
+            p[i] = -pm;
+            L.rho[i] = w_.nEff[i] * lp_.eos.rho0;
+        }
+        L.p.swap(p);
     }
 
     void neighbourSearch(Particles<D>& p, long index, bool reorder) {
@@ -310,6 +374,7 @@ private:
         if (!unsaturated()) {
 #pragma omp parallel for schedule(static)
             for (long i = 0; i < N; ++i) L.p[i] = lp_.eos.pressure(L.rho[i] / w_.nEff[i]);
+            outletPressures(L);
             return;
         }
         // Partly saturated soil (docs/theory.md, "EOS pressure and suction"):
@@ -338,7 +403,9 @@ private:
             }
             L.p[i] = pe - suction_[i];
         }
+        outletPressures(L);
     }
+
     // Porosity below which a liquid particle is in the soil (above: free liquid).
     static constexpr Real soilPorosityLimit = 0.95;
 
@@ -395,6 +462,8 @@ private:
     soil::LiquidWork<D> w_;
     std::vector<Real> wallVolume_, wallNEff_;
     std::vector<Real> suction_;  // S per liquid particle (partly saturated soil only)
+    std::vector<char> buffer_;   // 1: in the outflow buffer (empty without one)
+    std::vector<Vec<D>> mirror_; // where a buffer particle reads its velocity
     soil::SoilDensityParams<D> dens_;
     soil::SoilMomentumParams<D> mom_;
 };

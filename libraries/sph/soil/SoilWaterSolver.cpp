@@ -27,6 +27,8 @@ std::unique_ptr<StepModel<D>> makeSoilWaterModel(const std::string& caseDir, Rea
     // A scene without soil pays nothing for it: the liquid model runs as is.
     const bool liquidForm = s.pressureGradient == "default" || s.pressureGradient == "symmetric";
     if (p.solid.empty() && liquidForm) {
+        rejectOutflowBuffer(caseDir, "the outflow buffer is an open boundary for flow out of soil, and this case has no solid "
+                                     "particles (it runs the liquid model); remove the entry");
         std::cout << "No solid particles: running the liquid model (no soil terms)\n";
         withKernel<D>(s.kernel, s.hCoeff * dp, [&](auto kernel) {
             auto m = std::make_unique<LiquidModel<D, decltype(kernel)>>(s, lp, g, box, dp);

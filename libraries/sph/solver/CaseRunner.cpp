@@ -9,6 +9,7 @@
 #include <omp.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -116,7 +117,7 @@ Box<D> readDomain(const std::string& caseDir, const Particles<D>& p, Real h) {
         for (const auto& x : p[ph].x) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
     if (fs::exists(f)) {
         const Dictionary d = Dictionary::fromFile(f);
-        d.checkKeys({"min", "max", "periodic", "outflow"});
+        d.checkKeys({"min", "max", "periodic", "outflow", "outflowBuffer"});
         const auto mn = d.get<std::vector<double>>("min"), mx = d.get<std::vector<double>>("max");
         if (int(mn.size()) != D) d.fail("min", "expected " + std::to_string(D) + " components");
         if (int(mx.size()) != D) d.fail("max", "expected " + std::to_string(D) + " components");
@@ -130,6 +131,15 @@ Box<D> readDomain(const std::string& caseDir, const Particles<D>& p, Real h) {
             for (int f = 0; f < 2 * D; ++f) if (face == names[f]) k = f;
             if (k < 0) d.fail("outflow", "unknown face '" + face + "'; valid choices are: xmin, xmax, ymin, ymax" + std::string(D == 3 ? ", zmin, zmax" : ""));
             box.outflow[k] = true;
+        }
+        if (d.found("outflowBuffer")) {
+            box.outflowBuffer = d.get<double>("outflowBuffer");
+            if (std::none_of(box.outflow.begin(), box.outflow.end(), [](bool o) { return o; }))
+                d.fail("outflowBuffer", "a buffer needs an outflow face: give 'outflow (ymin);' or another face");
+            if (!(box.outflowBuffer > 0)) d.fail("outflowBuffer", "must be a positive length [m] (leave it out for no buffer)");
+            for (int k = 0; k < D; ++k)
+                if ((box.outflow[2 * k] || box.outflow[2 * k + 1]) && !(2 * box.outflowBuffer < box.hi[k] - box.lo[k]))
+                    d.fail("outflowBuffer", "must be less than half the domain's extent across the outflow face");
         }
         for (const auto& ax : d.getOrDefault<std::vector<std::string>>("periodic", {})) {
             const int k = ax == "x" ? 0 : ax == "y" ? 1 : ax == "z" ? 2 : -1;
@@ -146,6 +156,13 @@ Box<D> readDomain(const std::string& caseDir, const Particles<D>& p, Real h) {
         box.hi = hi + Vec<D>::Constant(0.25 * ext + 2 * h);
     }
     return box;
+}
+
+void rejectOutflowBuffer(const std::string& caseDir, const std::string& why) {
+    const std::string f = caseDir + "/constant/domain";
+    if (!fs::exists(f)) return;
+    const Dictionary d = Dictionary::fromFile(f);
+    if (d.found("outflowBuffer")) d.fail("outflowBuffer", why);
 }
 
 int caseDimension(const std::string& caseDir, const TimeControl& tc, std::string& startFolder) {

@@ -34,8 +34,13 @@ int caseDimension(const std::string& caseDir, const TimeControl& tc, std::string
 template <int D>
 Real readTimeFolder(const std::string& folder, Particles<D>& p);
 
-// constant/domain (optional): min, max, periodic (x y z); default: bounding box of the particles with a margin.
+// constant/domain (optional): min, max, periodic (x y z), outflow faces and
+// outflowBuffer; default: bounding box of the particles with a margin.
 template <int D>
 Box<D> readDomain(const std::string& caseDir, const Particles<D>& p, Real h);
+
+// For models without the outflow buffer: fails at constant/domain's
+// outflowBuffer entry (file and line) if the case gives one.
+void rejectOutflowBuffer(const std::string& caseDir, const std::string& why);
 
 }  // namespace sph

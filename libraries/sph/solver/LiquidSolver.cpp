@@ -21,6 +21,8 @@ std::unique_ptr<StepModel<D>> makeLiquidModel(const std::string& caseDir, Real d
         throw InputError("pressureGradient " + s.pressureGradient + " is a soilWaterSph scheme; liquidSph uses the momentum-conserving symmetric form",
                          caseDir + "/system/sphSchemes", 0);
     const Box<D> box = readDomain<D>(caseDir, p, s.hCoeff * dp);
+    rejectOutflowBuffer(caseDir, "liquidSph has no outflow buffer (it is soilWaterSph's open boundary for flow out of soil); "
+                                 "remove the entry: particles leave through the outflow face as they cross it");
     std::unique_ptr<StepModel<D>> model;
     withKernel<D>(s.kernel, s.hCoeff * dp, [&](auto kernel) {
         using K = decltype(kernel);
