@@ -34,7 +34,7 @@ struct LiquidWork {
     std::vector<Real> h;        // smoothing length
     std::vector<Real> nEff;     // porosity used by modification 1 (1: previous model)
     std::vector<Real> porosity; // porosity field n = 1 - sum_S V_s W
-    std::vector<Real> wallOpen; // share of the support not covered by walls, max(0.25, 1 - sum_W V_w W)
+    std::vector<Real> wallOpen; // share of the support open to liquid: max(0.25, 1 - sum_W V_w W), and with modification 1 at least sum_S V_b W
     // Partly saturated soil only (suction or phase permeability):
     std::vector<Real> theta;    // volumetric water content sum_L (m/rho0) W / wallOpen
     std::vector<Real> dryPull;  // S at Theta = 0, rho g h_c(n): the tension of the dry soil beyond a wetting front
@@ -48,9 +48,17 @@ struct SolidConstants {
 };
 
 // Porosity field and drag rate at the liquid particles.
-// n_i = 1 - sum_S V_s,j W_ij (§4); drag per unit liquid mass = n_i (g/K)_i (v_L - v_S)
-// with (g/K)_i = sum_S V_b,j (g/K)_j W_ij (§5, Bui & Nguyen 2017). The bulk
-// volume V_b = V_s/(1-n) is eq. 8: the same drag whether or not eq. 6 is on.
+// n_i = 1 - sum_S V_s,j W(r_ij, h_s) (§4); drag per unit liquid mass = n_i (g/K)_i (v_L - v_S)
+// with (g/K)_i = sum_S V_b,j (g/K)_j W(r_ij, h_s) (§5, Bui & Nguyen 2017).
+// With modification 1, h_s = h_i, the liquid particle's own h: the width over
+// which its water content is averaged (the pore water is spread to
+// h_i = h0 n^(-1/2)), so that theta/n, the EOS's input, is 1 in saturated soil
+// also where n changes. With the pair mean (h_i + h0)/2 the porosity was
+// averaged over 2.1 h0 and the water content over 3.2 h0 at n = 0.1: at the
+// sample's faces theta/n strayed from 1, with pressure spikes of kPa, and the
+// falling-head K came out 6-47 % high. The 'previous' model's EOS does not read
+// n; it keeps the pair mean (with h_i it blew up at n <= 0.2 in waterContent).
+// The bulk volume V_b = V_s/(1-n) is eq. 8: the same drag whether or not eq. 6 is on.
 // Both sums are divided by max(1 - sum_W V_w W, sum_S V_b W): next to a wall the
 // support is partly wall, which holds no soil, so soil packed against a wall
 // keeps its own n instead of a value rising towards 1; inside the soil the
@@ -65,10 +73,10 @@ void porosityAndDrag(const ParticleSet<D>& liq, LiquidWork<D>& w, const Particle
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < N; ++i) {
         const Real hi = w.h[i];
-        const Real hij = Real(0.5) * (hi + hSolid);
-        const K kernel(hij);  // one h for all of i's solid and wall pairs: no per-pair normalisation
+        const Real hs = correction ? hi : Real(0.5) * (hi + hSolid);
+        const K kernel(hs);  // one h for all of i's solid and wall pairs: no per-pair normalisation
         Real phi = 0, gk = 0, bulk = 0;
-        const Real r2max = K::supportFactor * K::supportFactor * hij * hij;
+        const Real r2max = K::supportFactor * K::supportFactor * hs * hs;
         liqSolid.forEach(i, liq.x, solid.x, [&](std::uint32_t j, const Vec<D>&, Real r2) {
             if (r2 >= r2max) return;  // listed for the skin, beyond the support
             const Real W = kernel.W(std::sqrt(r2));
@@ -81,8 +89,12 @@ void porosityAndDrag(const ParticleSet<D>& liq, LiquidWork<D>& w, const Particle
             if (r2 >= r2max) return;
             cover += wallVolume[j] * kernel.W(std::sqrt(r2));
         });
-        w.wallOpen[i] = std::max(Real(0.25), 1 - cover);
-        const Real open = std::max(w.wallOpen[i], bulk);
+        const Real wallOpen = std::max(Real(0.25), 1 - cover);
+        const Real open = std::max(wallOpen, bulk);
+        // Modification 1: theta and n as shares of the same open volume, so
+        // theta + (1 - n) sums to 1 in saturated soil against a wall too
+        // (over wallOpen alone, waterContent gave theta = 0.132 at n = 0.1).
+        w.wallOpen[i] = correction ? open : wallOpen;
         phi /= open;
         gk /= open;
         const Real n = std::clamp(1 - phi, minPorosity, Real(1));

@@ -343,26 +343,27 @@ private:
         }
     }
 
-    // The solid and wall particles near each liquid particle, for pairs of
-    // support 2 (h_i + h0)/2, listed for that radius plus the skin. The solid
-    // and the walls are fixed, so the lists hold while max_i (|x_i - x_i at the
-    // build| + (h_i - h_i at the build)) <= skin (for the Wendland and cubic
+    // The solid and wall particles near each liquid particle, within its own
+    // support 2 h_i (solid sums; the walls' pairs, 2 (h_i + h0)/2, are inside
+    // it), listed for that radius plus the skin. The solid and the walls are
+    // fixed, so the lists hold while max_i (|x_i - x_i at the build| +
+    // 2 max(0, h_i - h_i at the build)) <= skin (for the Wendland and cubic
     // support 2h); when the liquid is renumbered their rows move with it.
     void updateFixedNeighbours(Particles<D>& p, bool force) {
         const auto& L = p.liquid;
         const long N = static_cast<long>(L.size());
-        const Real skin = s_.neighbourSkin * K::supportFactor * h0_, half = Real(0.5) * K::supportFactor;
+        const Real skin = s_.neighbourSkin * K::supportFactor * h0_;
         bool rebuild = force || fixedX0_.size() != L.size();
         if (!rebuild) {
             Real m = 0;
 #pragma omp parallel for schedule(static) reduction(max : m)
-            for (long i = 0; i < N; ++i) m = std::max(m, (L.x[i] - fixedX0_[i]).norm() + half * (w_.h[i] - fixedH0_[i]));
+            for (long i = 0; i < N; ++i) m = std::max(m, (L.x[i] - fixedX0_[i]).norm() + K::supportFactor * std::max(Real(0), w_.h[i] - fixedH0_[i]));
             rebuild = m > skin;
         }
         if (!rebuild) return;
         fixedX0_ = L.x;
         fixedH0_ = w_.h;
-        auto radius = [&](std::size_t i) { return half * (w_.h[i] + h0_) + skin; };
+        auto radius = [&](std::size_t i) { return K::supportFactor * w_.h[i] + skin; };
         liqSolid_.build(L.x, p.solid.x, solidCells_, radius);
         liqWall_.build(L.x, p.wall.x, wallCells_, radius);
         ++fixedBuilds_;
