@@ -100,6 +100,53 @@ TEST_CASE("seepage drag rate is n g/K (Darcy) and does not change with modificat
     }
 }
 
+TEST_CASE("seepage drag on one liquid particle beside one solid particle: the analytic solution", "[soil][physics]") {
+    // dv/dt = g - beta v with beta = n_i (g/K)_i from the kernel sums of the one
+    // solid particle: v_x = v0 e^{-beta t}, v_y = -(g/beta)(1 - e^{-beta t}).
+    // The step (CFL, 0.375 ms) is 0.66/beta: an explicit drag would need < 2/beta
+    // and be off by O(beta dt); the exact integration is exact for constant beta
+    // (it moves 0.6 um away from the solid one and 11 um across: beta stays constant to 1e-4).
+    TempDir c("twoParticleDrag");
+    const Real dp = 0.01, h = 1.5 * dp, n = 0.5, K = 1e-3, v0 = 1e-3, c0 = 10, endTime = 0.002;
+    ParticleSet<2> liq(Phase::liquid), solid(Phase::solid);
+    Label id = 0;
+    addSoilBlock(solid, id, 1, 1, dp, n, K);  // one solid particle at (dp/2, dp/2)
+    addParticle(liq, id++, Vec<2>(dp, 0.5 * dp), rho0, rho0 * dp * dp, 0);
+    liq.v[0] = Vec<2>(v0, 0);
+    fs::create_directories(c / "0");
+    writeParticleFile<2>((c / "0/liquid").string(), liq, dp, false);
+    writeParticleFile<2>((c / "0/solid").string(), solid, dp, false);
+    ControlDict cd;
+    cd.endTime = endTime;
+    cd.writeInterval = endTime;
+    std::string text = cd.text();
+    text.replace(text.find("liquidSph"), 9, "soilWaterSph");
+    c.write("system/controlDict", text);
+    c.write("system/sphSchemes", header("sphSchemes") + "kernel WendlandC2;\nsmoothingLength 1.5;\nviscosity { type laminar; }\n");
+    c.write("constant/liquidProperties", liquidProperties(rho0, 1e-3, c0));
+    c.write("constant/g", gravity(0, -g));
+    c.write("constant/soilProperties", header("soilProperties") + "model improved;\nadaptiveSmoothing no;\n");
+    c.write("constant/domain", header("domain") + "min (-0.1 -0.1);\nmax (0.1 0.1);\n");
+    const std::string cmd = "env " + defaultThreads() + " '" SPH_BIN_DIR "/soilWaterSph' -case '" + c.str() + "' > '" + (c / "log").string() + "' 2>&1";
+    const int status = std::system(cmd.c_str());
+    INFO(c.read("log"));
+    REQUIRE(WIFEXITED(status));
+    REQUIRE(WEXITSTATUS(status) == 0);
+    Particles<2> p;
+    std::ostringstream t;
+    t << endTime;
+    readTimeFolder<2>((c / t.str()).string(), p);
+    REQUIRE(p.liquid.size() == 1);
+    // The two sums at r = dp/2 (docs/theory.md): V_s = (1 - n) dp^2, V_b = dp^2, open = max(1, V_b W).
+    const Real W = WendlandC2<2>::W(0.5 * dp, h), Vb = dp * dp, open = std::max(Real(1), Vb * W);
+    const Real ni = 1 - (1 - n) * Vb * W / open, beta = ni * Vb * W * (g / K) / open;
+    INFO("beta = " << beta << " 1/s, beta dt ~ " << beta * 0.25 * h / c0);
+    REQUIRE(beta * 0.25 * h / c0 > 0.5);  // the step is not small against the drag time
+    const Real e = std::exp(-beta * endTime);
+    CHECK(p.liquid.v[0][0] == Approx(v0 * e).epsilon(1e-3));
+    CHECK(p.liquid.v[0][1] == Approx(-(g / beta) * (1 - e)).epsilon(1e-3));
+}
+
 namespace {
 
 struct SaturatedResult {

@@ -202,17 +202,22 @@ TEST_CASE("soilWaterSph: the neighbour-list skin does not change the result", "[
     CHECK(3 * std::stol(m1[2]) < std::stol(m1[1]));  // skin 0.2: kept for several steps
 }
 
-TEST_CASE("falling-head regression: K from the standpipe level within 5 % at n = 0.5 (check C3)", "[soil][physics][fallingHead]") {
-    // The fallingHead tutorial's sample (L = 0.04 m, head 0.1 m, a = A, dp 2 mm),
-    // saturated at n = 0.5 with spread pore water and liquidDensity summation,
-    // K = 1e-2 m/s, evaluated by sphFallingHead over 0.1 ... 0.5 s (a 10 % head fall).
-    TempDir c("fallingHead");
-    c.write("system/fillDict", header("fillDict") + "dimension 2;\ndp 0.002;\nregions\n{\n"
-            "sample { shape box; min (0 0); max (0.02 0.04); phase solid; mode fill; porosity 0.5; soilDensity 2560; hydraulicConductivity 1e-2; }\n"
-            "water { shape box; min (0 0); max (0.02 0.1); phase liquid; mode fill; hydrostatic yes; poreWater spread; }\n}\n");
+namespace {
+
+// The fallingHead tutorial's sample (L = 0.04 m, head 0.1 m, a = A, dp 2 mm,
+// K = 1e-2 m/s), saturated with spread pore water and liquidDensity summation.
+// `domain` is constant/domain's body; soilProperties gets `extraSoil`.
+void writeFallingHead(const TempDir& c, Real n, Real endTime, Real c0, Real below, const std::string& domain,
+                      const std::string& extraSoil) {
+    std::ostringstream fill;
+    fill << header("fillDict") << "dimension 2;\ndp 0.002;\nregions\n{\n"
+         << "sample { shape box; min (0 " << -below << "); max (0.02 0.04); phase solid; mode fill; porosity " << n
+         << "; soilDensity 2560; hydraulicConductivity 1e-2; }\n"
+         << "water { shape box; min (0 " << -below << "); max (0.02 0.1); phase liquid; mode fill; hydrostatic yes; poreWater spread; }\n}\n";
+    c.write("system/fillDict", fill.str());
     ControlDict cd;
-    cd.endTime = 0.5;
-    cd.writeInterval = 0.5;
+    cd.endTime = endTime;
+    cd.writeInterval = endTime;
     cd.deltaT = 1e-5;
     cd.logInterval = 100000;
     cd.extra = "functions { standpipe { type waterLevel; min (0 0.04); max (0.02 0.16); writeControl runTime; writeInterval 0.005; } }\n";
@@ -221,22 +226,91 @@ TEST_CASE("falling-head regression: K from the standpipe level within 5 % at n =
     c.write("system/controlDict", text);
     c.write("system/sphSchemes", header("sphSchemes") + "kernel WendlandC2;\ndensityDiffusion { type Fourtakas; delta 0.1; }\n"
                                  "viscosity { type laminarArtificial; alpha 0.02; }\npressureGradient volume;\n");
-    c.write("constant/liquidProperties", liquidProperties(1000, 1e-3, 20));
+    c.write("constant/liquidProperties", liquidProperties(1000, 1e-3, c0));
     c.write("constant/g", gravity(0, -9.81));
-    c.write("constant/domain", header("domain") + "min (0 0);\nmax (0.02 0.16);\nperiodic (x);\noutflow (ymin);\n");
-    c.write("constant/soilProperties", header("soilProperties") + "model improved;\nadaptiveSmoothing no;\nliquidDensity summation;\n"
-            "waterContent { thetaR 0; thetaS 0.5; }\n");
+    c.write("constant/domain", header("domain") + domain);
+    std::ostringstream soil;
+    soil << header("soilProperties") << "model improved;\nliquidDensity summation;\nwaterContent { thetaR 0; thetaS " << n << "; }\n" << extraSoil;
+    c.write("constant/soilProperties", soil.str());
+}
+
+// Runs sphFill, soilWaterSph and sphFallingHead over [t1, t2]: K measured (NaN if a step failed).
+Real measuredK(const TempDir& c, Real t1, Real t2) {
     const std::string env = "env " + defaultThreads() + " ";
-    const std::string cmd = "cd '" + c.str() + "' && " + env + "'" SPH_BIN_DIR "/sphFill' > log.fill 2>&1 && " + env + "'" SPH_BIN_DIR
-                            "/soilWaterSph' > log 2>&1 && '" SPH_BIN_DIR "/sphFallingHead' -func standpipe -L 0.04 -t1 0.1 -t2 0.5 -input 1e-2 > log.fh 2>&1";
-    const int status = std::system(cmd.c_str());
+    std::ostringstream cmd;
+    cmd << "cd '" << c.str() << "' && " << env << "'" SPH_BIN_DIR "/sphFill' > log.fill 2>&1 && " << env << "'" SPH_BIN_DIR
+        << "/soilWaterSph' > log 2>&1 && '" SPH_BIN_DIR "/sphFallingHead' -func standpipe -L 0.04 -t1 " << t1 << " -t2 " << t2
+        << " -input 1e-2 > log.fh 2>&1";
+    const int status = std::system(cmd.str().c_str());
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     INFO((fs::exists(c / "log") ? c.read("log") : std::string()) + (fs::exists(c / "log.fh") ? c.read("log.fh") : std::string()));
-    REQUIRE(code == 0);
+    CHECK(code == 0);
+    if (code != 0) return std::nan("");
     const std::string out = c.read("log.fh");
     const auto at = out.find("\nK = ");
     REQUIRE(at != std::string::npos);
-    const Real Kmeasured = std::strtod(out.c_str() + at + 5, nullptr);
-    INFO("K measured " << Kmeasured);
-    CHECK(std::abs(Kmeasured / 1e-2 - 1) <= 0.05);
+    return std::strtod(out.c_str() + at + 5, nullptr);
+}
+
+}  // namespace
+
+TEST_CASE("falling-head regression: K from the standpipe level within 5 % at n = 0.5 (check C3)", "[soil][physics][fallingHead]") {
+    // Fixed h, no outflow buffer, c0 20: K over 0.1 ... 0.5 s (a 10 % head fall).
+    TempDir c("fallingHead");
+    writeFallingHead(c, 0.5, 0.5, 20, 0, "min (0 0);\nmax (0.02 0.16);\nperiodic (x);\noutflow (ymin);\n", "adaptiveSmoothing no;\n");
+    const Real K = measuredK(c, 0.1, 0.5);
+    INFO("K measured " << K);
+    CHECK(std::abs(K / 1e-2 - 1) <= 0.05);
+}
+
+TEST_CASE("falling-head regression at n = 0.1 with the outflow buffer: K within 5 % (check C3)", "[soil][physics][fallingHead]") {
+    // The tutorial's setting at its lowest porosity: adaptive h (the pore water
+    // is 3.2 dp apart), c0 10, the soil and its water running 0.02 m on below
+    // the outlet into the buffer. Without the buffer (and with the porosity
+    // averaged over the pair-mean h) this sample gave K from -13 % to +51 %.
+    TempDir c("fallingHeadBuffer");
+    writeFallingHead(c, 0.1, 1.0, 10, 0.02,
+                     "min (0 -0.02);\nmax (0.02 0.16);\nperiodic (x);\noutflow (ymin);\noutflowBuffer 0.02;\n", "");
+    const Real K = measuredK(c, 0.2, 1.0);
+    INFO("K measured " << K);
+    CHECK(std::abs(K / 1e-2 - 1) <= 0.05);
+}
+
+TEST_CASE("outflowBuffer: input errors name constant/domain and the entry", "[soil][input]") {
+    auto runWith = [](const std::string& domain, const std::string& extraLiquidOnly) {
+        TempDir c("bufferError");
+        writeFallingHead(c, 0.4, 0.01, 10, 0, domain, "");
+        if (!extraLiquidOnly.empty()) {
+            c.write("system/fillDict", extraLiquidOnly);
+            c.write("system/sphSchemes", header("sphSchemes") + "kernel WendlandC2;\n");  // the liquid model's symmetric form
+        }
+        const std::string cmd = "cd '" + c.str() + "' && '" SPH_BIN_DIR "/sphFill' > log.fill 2>&1; env " + defaultThreads() + " '" SPH_BIN_DIR
+                                "/soilWaterSph' > log 2>&1";
+        const int status = std::system(cmd.c_str());
+        return std::make_pair(WIFEXITED(status) ? WEXITSTATUS(status) : -1, c.read("log"));
+    };
+    const std::string box = "min (0 0);\nmax (0.02 0.16);\nperiodic (x);\n";
+    {
+        const auto [code, log] = runWith(box + "outflowBuffer 0.02;\n", "");
+        CHECK(code == 1);
+        CHECK_THAT(log, Contains("constant/domain") && Contains("outflowBuffer") && Contains("needs an outflow face"));
+    }
+    {
+        const auto [code, log] = runWith(box + "outflow (ymin);\noutflowBuffer -0.01;\n", "");
+        CHECK(code == 1);
+        CHECK_THAT(log, Contains("outflowBuffer") && Contains("positive length"));
+    }
+    {
+        const auto [code, log] = runWith(box + "outflow (ymin);\noutflowBuffer 0.1;\n", "");
+        CHECK(code == 1);
+        CHECK_THAT(log, Contains("outflowBuffer") && Contains("less than half the domain"));
+    }
+    {
+        // No soil and the symmetric pressure form: the liquid model runs, and it has no buffer.
+        const auto [code, log] = runWith(box + "outflow (ymin);\noutflowBuffer 0.02;\n",
+                                         header("fillDict") + "dimension 2;\ndp 0.002;\nregions\n{\n"
+                                         "water { shape box; min (0 0); max (0.02 0.1); phase liquid; mode fill; hydrostatic yes; }\n}\n");
+        CHECK(code == 1);
+        CHECK_THAT(log, Contains("constant/domain") && Contains("outflowBuffer") && Contains("no solid particles"));
+    }
 }
