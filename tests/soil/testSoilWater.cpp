@@ -71,6 +71,16 @@ SoilFieldAt probe(const Vec<2>& x, Real n, Real K, bool correction, bool withFlo
     return {w.porosity[0], drag[0]};
 }
 
+// system/controlDict for soilWaterSph, written once at endTime.
+void writeSoilWaterControlDict(const TempDir& c, Real endTime) {
+    ControlDict cd;
+    cd.endTime = endTime;
+    cd.writeInterval = endTime;
+    std::string text = cd.text();
+    text.replace(text.find("liquidSph"), 9, "soilWaterSph");
+    c.write("system/controlDict", text);
+}
+
 }  // namespace
 
 TEST_CASE("porosity field inside a uniform soil block equals the input porosity", "[soil]") {
@@ -116,12 +126,7 @@ TEST_CASE("seepage drag on one liquid particle beside one solid particle: the an
     fs::create_directories(c / "0");
     writeParticleFile<2>((c / "0/liquid").string(), liq, dp, false);
     writeParticleFile<2>((c / "0/solid").string(), solid, dp, false);
-    ControlDict cd;
-    cd.endTime = endTime;
-    cd.writeInterval = endTime;
-    std::string text = cd.text();
-    text.replace(text.find("liquidSph"), 9, "soilWaterSph");
-    c.write("system/controlDict", text);
+    writeSoilWaterControlDict(c, endTime);
     c.write("system/sphSchemes", header("sphSchemes") + "kernel WendlandC2;\nsmoothingLength 1.5;\nviscosity { type laminar; }\n");
     c.write("constant/liquidProperties", liquidProperties(rho0, 1e-3, c0));
     c.write("constant/g", gravity(0, -g));
@@ -176,12 +181,7 @@ SaturatedResult saturatedSoil(Real n, const std::string& model, Real endTime) {
     writeParticleFile<2>((c / "0/liquid").string(), liq, dp, false);
     writeParticleFile<2>((c / "0/solid").string(), solid, dp, false);
     writeParticleFile<2>((c / "0/wall").string(), wall, dp, false);
-    ControlDict cd;
-    cd.endTime = endTime;
-    cd.writeInterval = endTime;
-    std::string text = cd.text();
-    text.replace(text.find("liquidSph"), 9, "soilWaterSph");
-    c.write("system/controlDict", text);
+    writeSoilWaterControlDict(c, endTime);
     c.write("system/sphSchemes", header("sphSchemes") + "kernel WendlandC2;\ndensityDiffusion { type Fourtakas; delta 0.1; }\n"
                                  "viscosity { type laminarArtificial; alpha 0.02; }\n");
     c.write("constant/liquidProperties", liquidProperties(rho0, 1e-3, c0));
