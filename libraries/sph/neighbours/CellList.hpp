@@ -30,8 +30,8 @@ struct Box {
         return any;
     }
     // Open-boundary buffer (soilWaterSph): the liquid within this distance of an
-    // outflow face is held at p = 0 and moves with the flow just inside it, so
-    // the liquid at the outlet keeps a full kernel support.
+    // outflow face holds p = 0 on the buffer's inner plane and moves with the
+    // flow just inside it, so the liquid at the outlet keeps a full kernel support.
     Real outflowBuffer = 0;
     // Whether x lies in the buffer; if so, mirror holds x reflected across the
     // buffer's inner plane (where the velocity is read).

@@ -237,9 +237,10 @@ private:
     }
 
     // The outflow buffer (constant/domain outflowBuffer): the liquid within it
-    // is held at p = 0, the outlet's pressure, at the rest density, and moves
-    // with the velocity of the liquid at its mirror point inside (a Shepard
-    // average over the liquid outside the buffer). The liquid at the outlet then
+    // holds p = 0, the outlet's pressure, on the buffer's inner plane
+    // (outletPressures), at the rest density, and moves with the velocity of
+    // the liquid at its mirror point inside (a Shepard average over the liquid
+    // outside the buffer). The liquid at the outlet then
     // keeps a full kernel support: without it the truncated support read as
     // drained pores (theta < n, p floored at 0) over a kernel radius, half the
     // sample at n = 0.1 (docs/theory.md).
