@@ -10,6 +10,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <map>
 #include <regex>
 
 using namespace sph;
@@ -208,11 +209,11 @@ namespace {
 // K = 1e-2 m/s), saturated with spread pore water and liquidDensity summation.
 // `domain` is constant/domain's body; soilProperties gets `extraSoil`.
 void writeFallingHead(const TempDir& c, Real n, Real endTime, Real c0, Real below, const std::string& domain,
-                      const std::string& extraSoil) {
+                      const std::string& extraSoil, Real K = 1e-2) {
     std::ostringstream fill;
     fill << header("fillDict") << "dimension 2;\ndp 0.002;\nregions\n{\n"
          << "sample { shape box; min (0 " << -below << "); max (0.02 0.04); phase solid; mode fill; porosity " << n
-         << "; soilDensity 2560; hydraulicConductivity 1e-2; }\n"
+         << "; soilDensity 2560; hydraulicConductivity " << K << "; }\n"
          << "water { shape box; min (0 " << -below << "); max (0.02 0.1); phase liquid; mode fill; hydrostatic yes; poreWater spread; }\n}\n";
     c.write("system/fillDict", fill.str());
     ControlDict cd;
@@ -313,4 +314,41 @@ TEST_CASE("outflowBuffer: input errors name constant/domain and the entry", "[so
         CHECK(code == 1);
         CHECK_THAT(log, Contains("constant/domain") && Contains("outflowBuffer") && Contains("no solid particles"));
     }
+}
+
+TEST_CASE("soilWaterSph: the time step does not shrink when K drops by 100x (exact drag)", "[soil][fallingHead]") {
+    // The falling-head sample at n = 0.4 for 0.02 s with K = 1e-2 and 1e-4 m/s:
+    // n g/K = 392 and 39,240 1/s. An explicit drag would need dt < 2/(n g/K),
+    // 5.1e-5 s at K = 1e-4, below the acoustic step (7.5e-5 s) that both runs take.
+    std::map<Real, std::string> logs;
+    for (Real K : {1e-2, 1e-4}) {
+        TempDir c("stepVsK");
+        writeFallingHead(c, 0.4, 0.02, 10, 0.02,
+                         "min (0 -0.02);\nmax (0.02 0.16);\nperiodic (x);\noutflow (ymin);\noutflowBuffer 0.02;\n", "", K);
+        const std::string cmd = "cd '" + c.str() + "' && '" SPH_BIN_DIR "/sphFill' > log.fill 2>&1 && env " + defaultThreads() + " '" SPH_BIN_DIR
+                                "/soilWaterSph' > log 2>&1";
+        const int status = std::system(cmd.c_str());
+        INFO(c.read("log"));
+        REQUIRE(WIFEXITED(status));
+        REQUIRE(WEXITSTATUS(status) == 0);
+        logs[K] = c.read("log");
+    }
+    auto steps = [](const std::string& log) {
+        std::smatch m;
+        REQUIRE(std::regex_search(log, m, std::regex(R"(Steps (\d+),)")));
+        return std::stol(m[1]);
+    };
+    const std::regex limited(R"(deltaT = \S+ +\(limited by (\w+)\))");
+    for (const auto& [K, log] : logs) {
+        INFO("K = " << K);
+        long lines = 0, acoustic = 0;
+        for (auto it = std::sregex_iterator(log.begin(), log.end(), limited); it != std::sregex_iterator(); ++it, ++lines)
+            acoustic += (*it)[1] == "acoustic";
+        CHECK(lines > 0);
+        CHECK(acoustic == lines);  // every logged step is the acoustic (CFL) one, not a drag limit
+    }
+    const long s2 = steps(logs[1e-2]), s4 = steps(logs[1e-4]);
+    INFO("steps: K = 1e-2 " << s2 << ", K = 1e-4 " << s4);
+    CHECK(std::abs(double(s4) / double(s2) - 1) < 0.02);
+    CHECK(0.02 / double(s4) > 2 / (0.4 * 9.81 / 1e-4));  // the mean step exceeds the explicit drag limit
 }
