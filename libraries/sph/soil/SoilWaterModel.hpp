@@ -253,7 +253,7 @@ private:
     }
     // Shepard average of f over the liquid outside the buffer, at buffer particle i's mirror point.
     template <class F, class T>
-    bool atMirror(const ParticleSet<D>& L, std::size_t i, F&& f, T& out) const {
+    void atMirror(const ParticleSet<D>& L, std::size_t i, F&& f, T& out) const {
         Real sumW = 0;
         T sum = out * Real(0);
         const Real hi = w_.h[i];
@@ -265,17 +265,15 @@ private:
             sumW += W;
             sum += W * f(j);
         });
-        if (sumW > 0) out = sum / sumW;
-        return sumW > 0;
+        if (sumW > 0) out = sum / sumW;  // none found: keep the value
     }
+    // In place: a buffer particle reads only the liquid outside the buffer.
     void outletVelocities(ParticleSet<D>& L) {
         if (buffer_.empty()) return;
         const long N = static_cast<long>(L.size());
-        std::vector<Vec<D>> v(L.v);
 #pragma omp parallel for schedule(static)
         for (long i = 0; i < N; ++i)
-            if (buffer_[i]) atMirror(L, i, [&](std::uint32_t j) { return L.v[j]; }, v[i]);
-        L.v.swap(v);
+            if (buffer_[i]) atMirror(L, i, [&](std::uint32_t j) { return L.v[j]; }, L.v[i]);
     }
     // p = 0 at the buffer's inner plane: a buffer particle takes minus the
     // pressure at its mirror point, so a linear pressure profile runs on through
@@ -285,16 +283,14 @@ private:
     void outletPressures(ParticleSet<D>& L) {
         if (buffer_.empty()) return;
         const long N = static_cast<long>(L.size());
-        std::vector<Real> p(L.p);
 #pragma omp parallel for schedule(static)
         for (long i = 0; i < N; ++i) {
             if (!buffer_[i]) continue;
             Real pm = 0;
             atMirror(L, i, [&](std::uint32_t j) { return L.p[j]; }, pm);
-            p[i] = -pm;
+            L.p[i] = -pm;
             L.rho[i] = w_.nEff[i] * lp_.eos.rho0;
         }
-        L.p.swap(p);
     }
 
     void neighbourSearch(Particles<D>& p, long index, bool reorder) {
