@@ -30,7 +30,7 @@ void addSoilBlock(ParticleSet<2>& s, Label& id, int nx, int ny, Real dp, Real n,
 }
 
 struct SoilFieldAt {
-    Real porosity, dragRate;
+    Real porosity, dragRate, soilPorosity;
 };
 
 // Porosity and drag rate at one probe liquid particle in a soil block.
@@ -56,6 +56,7 @@ SoilFieldAt probe(const Vec<2>& x, Real n, Real K, bool correction, bool withFlo
         c.trueVolume.push_back(solid.m[j] / rhoS);
         c.bulkVolume.push_back(c.trueVolume.back() / (1 - n));
         c.gOverK.push_back(g / K);
+        c.bulkPorosity.push_back(c.bulkVolume.back() * n);
     }
     std::vector<Real> wallVolume(wall.size(), dp * dp);
     soil::LiquidWork<2> w;
@@ -63,12 +64,13 @@ SoilFieldAt probe(const Vec<2>& x, Real n, Real K, bool correction, bool withFlo
     w.nEff = {0};
     w.porosity = {0};
     w.wallOpen = {0};
+    w.soilPorosity = {0};
     std::vector<Real> drag(1);
     CrossList<2> liqSolid, liqWall;
     liqSolid.build(liq.x, solid.x, sc, 2 * h);
     liqWall.build(liq.x, wall.x, wc, 2 * h);
     soil::porosityAndDrag<2, WendlandC2<2>>(liq, w, solid, liqSolid, c, wall, wallVolume, liqWall, h, 0.02, correction, drag);
-    return {w.porosity[0], drag[0]};
+    return {w.porosity[0], drag[0], w.soilPorosity[0]};
 }
 
 // system/controlDict for soilWaterSph, written once at endTime.
@@ -98,6 +100,19 @@ TEST_CASE("porosity of soil packed against a wall is its own n, not rising towar
     // Without the wall the same point sits at the block's edge: the field is smeared there.
     const auto open = probe(Vec<2>(0.15, 0.005), n, 1e-3, true, false);
     CHECK(open.porosity > n + 0.1);
+}
+
+TEST_CASE("Hazen's h_c reads the soil's own porosity, not the field smoothed at the soil surface", "[soil][unsaturated]") {
+    const Real n = 0.485;
+    // 0.2 dp inside the block's top face (the block spans 0 ... 0.3 m): the field is smeared there.
+    const auto edge = probe(Vec<2>(0.15, 0.298), n, 1e-3, true, false);
+    CHECK(edge.porosity > n + 0.1);
+    CHECK(edge.soilPorosity == Approx(n).epsilon(1e-12));
+    const auto inside = probe(Vec<2>(0.153, 0.147), n, 1e-3, true, false);
+    CHECK(inside.soilPorosity == Approx(n).epsilon(1e-12));
+    const auto away = probe(Vec<2>(0.15, 0.36), n, 1e-3, true, false);  // 6 dp above the block: no soil in the support
+    CHECK(away.soilPorosity == 1);
+    CHECK(away.porosity == 1);
 }
 
 TEST_CASE("seepage drag rate is n g/K (Darcy) and does not change with modification 1", "[soil]") {

@@ -38,6 +38,7 @@ struct LiquidWork {
     // Partly saturated soil only (suction or phase permeability):
     std::vector<Real> theta;    // volumetric water content sum_L (m/rho0) W / wallOpen
     std::vector<Real> dryPull;  // S at Theta = 0, rho g h_c(n): the tension of the dry soil beyond a wetting front
+    std::vector<Real> soilPorosity; // the soil's own n in the support (bulk-volume mean; 1 without soil): h_c reads it
 };
 
 // Fixed-solid data computed once: true and bulk volumes and g/K per particle.
@@ -45,6 +46,7 @@ struct SolidConstants {
     std::vector<Real> trueVolume;  // m / rho_s
     std::vector<Real> bulkVolume;  // m / rho_d = trueVolume / (1 - n): eq. 8's compensation
     std::vector<Real> gOverK;      // |g| / K  [1/s per unit porosity]
+    std::vector<Real> bulkPorosity; // V_b n: the soil's own porosity, weighted by its bulk volume
 };
 
 // Porosity field and drag rate at the liquid particles.
@@ -75,7 +77,7 @@ void porosityAndDrag(const ParticleSet<D>& liq, LiquidWork<D>& w, const Particle
         const Real hi = w.h[i];
         const Real hs = correction ? hi : Real(0.5) * (hi + hSolid);
         const K kernel(hs);  // one h for all of i's solid and wall pairs: no per-pair normalisation
-        Real phi = 0, gk = 0, bulk = 0;
+        Real phi = 0, gk = 0, bulk = 0, nSoil = 0;
         const Real r2max = K::supportFactor * K::supportFactor * hs * hs;
         liqSolid.forEach(i, liq.x, solid.x, [&](std::uint32_t j, const Vec<D>&, Real r2) {
             if (r2 >= r2max) return;  // listed for the skin, beyond the support
@@ -83,7 +85,9 @@ void porosityAndDrag(const ParticleSet<D>& liq, LiquidWork<D>& w, const Particle
             phi += sc.trueVolume[j] * W;
             bulk += sc.bulkVolume[j] * W;
             gk += sc.bulkVolume[j] * sc.gOverK[j] * W;
+            nSoil += sc.bulkPorosity[j] * W;
         });
+        if (!w.soilPorosity.empty()) w.soilPorosity[i] = bulk > 0 ? nSoil / bulk : Real(1);
         Real cover = 0;
         liqWall.forEach(i, liq.x, wall.x, [&](std::uint32_t j, const Vec<D>&, Real r2) {
             if (r2 >= r2max) return;

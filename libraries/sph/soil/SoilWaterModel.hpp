@@ -152,6 +152,7 @@ private:
         sc_.trueVolume.resize(S.size());
         sc_.bulkVolume.resize(S.size());
         sc_.gOverK.resize(S.size());
+        sc_.bulkPorosity.resize(S.size());
         solidCells_.build(S.x);
         if (S.empty()) return;  // the two-phase model on liquid alone (pressureGradient volume without soil)
         for (const char* f : {"porosity", "soilDensity", "conductivity"})
@@ -164,6 +165,7 @@ private:
             sc_.trueVolume[j] = S.m[j] / rs[j];
             sc_.bulkVolume[j] = sc_.trueVolume[j] / (1 - n[j]);
             sc_.gOverK[j] = g_.norm() / Kc[j];
+            sc_.bulkPorosity[j] = sc_.bulkVolume[j] * n[j];
         }
     }
 
@@ -197,6 +199,7 @@ private:
         if (!unsaturated()) return;
         w_.theta.resize(n);
         w_.dryPull.resize(n);
+        w_.soilPorosity.resize(n);
         suction_.resize(n);
     }
 
@@ -216,8 +219,11 @@ private:
         for (long i = 0; i < N; ++i) {
             const Real Theta = u.retention.normalised(w_.theta[i]);
             beta[i] /= u.permeability.relative(Theta);
-            suction_[i] = u.suction.suction(rho0, g, w_.porosity[i], Theta);
-            w_.dryPull[i] = u.suction.suction(rho0, g, w_.porosity[i], 0);
+            // h_c is the soil's (its pores'), not the smoothed field's: at the soil
+            // surface the field rises towards 1 over 2h and h_c(n) towards 0, which
+            // held the first few dp of a suction front 20 % behind Green-Ampt.
+            suction_[i] = u.suction.suction(rho0, g, w_.soilPorosity[i], Theta);
+            w_.dryPull[i] = u.suction.suction(rho0, g, w_.soilPorosity[i], 0);
         }
         L.field("waterContent") = w_.theta;
         L.field("suction") = suction_;
