@@ -46,7 +46,6 @@ struct SolidConstants {
     std::vector<Real> trueVolume;  // m / rho_s
     std::vector<Real> bulkVolume;  // m / rho_d = trueVolume / (1 - n): eq. 8's compensation
     std::vector<Real> gOverK;      // |g| / K  [1/s per unit porosity]
-    std::vector<Real> bulkPorosity; // V_b n: the soil's own porosity, weighted by its bulk volume
 };
 
 // Porosity field and drag rate at the liquid particles.
@@ -77,7 +76,7 @@ void porosityAndDrag(const ParticleSet<D>& liq, LiquidWork<D>& w, const Particle
         const Real hi = w.h[i];
         const Real hs = correction ? hi : Real(0.5) * (hi + hSolid);
         const K kernel(hs);  // one h for all of i's solid and wall pairs: no per-pair normalisation
-        Real phi = 0, gk = 0, bulk = 0, nSoil = 0;
+        Real phi = 0, gk = 0, bulk = 0;
         const Real r2max = K::supportFactor * K::supportFactor * hs * hs;
         liqSolid.forEach(i, liq.x, solid.x, [&](std::uint32_t j, const Vec<D>&, Real r2) {
             if (r2 >= r2max) return;  // listed for the skin, beyond the support
@@ -85,9 +84,9 @@ void porosityAndDrag(const ParticleSet<D>& liq, LiquidWork<D>& w, const Particle
             phi += sc.trueVolume[j] * W;
             bulk += sc.bulkVolume[j] * W;
             gk += sc.bulkVolume[j] * sc.gOverK[j] * W;
-            nSoil += sc.bulkPorosity[j] * W;
         });
-        if (!w.soilPorosity.empty()) w.soilPorosity[i] = bulk > 0 ? nSoil / bulk : Real(1);
+        // sum V_b n W / sum V_b W = 1 - sum V_s W / sum V_b W, since V_b n = V_b - V_s.
+        if (!w.soilPorosity.empty()) w.soilPorosity[i] = bulk > 0 ? 1 - phi / bulk : Real(1);
         Real cover = 0;
         liqWall.forEach(i, liq.x, wall.x, [&](std::uint32_t j, const Vec<D>&, Real r2) {
             if (r2 >= r2max) return;

@@ -152,7 +152,6 @@ private:
         sc_.trueVolume.resize(S.size());
         sc_.bulkVolume.resize(S.size());
         sc_.gOverK.resize(S.size());
-        sc_.bulkPorosity.resize(S.size());
         solidCells_.build(S.x);
         if (S.empty()) return;  // the two-phase model on liquid alone (pressureGradient volume without soil)
         for (const char* f : {"porosity", "soilDensity", "conductivity"})
@@ -165,7 +164,6 @@ private:
             sc_.trueVolume[j] = S.m[j] / rs[j];
             sc_.bulkVolume[j] = sc_.trueVolume[j] / (1 - n[j]);
             sc_.gOverK[j] = g_.norm() / Kc[j];
-            sc_.bulkPorosity[j] = sc_.bulkVolume[j] * n[j];
         }
     }
 
