@@ -43,7 +43,7 @@ def dam_break(scheme, edits, n):
                          [("system/fillDict", "dp", repr(1.0 / n))] + edits)
     bench.solve(case, 2)
     d = np.loadtxt(os.path.join(case, "postProcessing/front/0/front.dat"), comments="#")
-    exp = np.array([[float(v) for v in l.split(",")] for l in open(os.path.join(ROOT, "../shared/validation/martin_moyce_1952.csv")) if l[:1].isdigit()])
+    exp = np.array([[float(v) for v in l.split(",")] for l in open(os.path.join(ROOT, "data/validation/martin_moyce_1952.csv")) if l[:1].isdigit()])
     T, Z = d[:, 0] * math.sqrt(2 * 9.81), d[:, 1] + 0.5 / n
     m, me = (T >= 1.5) & (T <= 3), (exp[:, 0] >= 1.5) & (exp[:, 0] <= 3)
     v, ve = np.polyfit(T[m], Z[m], 1)[0], np.polyfit(exp[me, 0], exp[me, 1], 1)[0]

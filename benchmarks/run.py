@@ -147,7 +147,7 @@ def front_speed_error():
     """Front speed dZ/dT over 1.5 <= T <= 3 of the full reference run against Martin & Moyce (a = 1 m)."""
     import numpy as np
     d = np.loadtxt(os.path.join(WORK, "damBreakReferenceFull/postProcessing/front/0/front.dat"), comments="#")
-    exp = np.array([[float(v) for v in l.split(",")] for l in open(os.path.join(ROOT, "../shared/validation/martin_moyce_1952.csv")) if l[:1].isdigit()])
+    exp = np.array([[float(v) for v in l.split(",")] for l in open(os.path.join(ROOT, "data/validation/martin_moyce_1952.csv")) if l[:1].isdigit()])
     T, Z = d[:, 0] * math.sqrt(2 * 9.81), d[:, 1] + 0.005
     m, me = (T >= 1.5) & (T <= 3), (exp[:, 0] >= 1.5) & (exp[:, 0] <= 3)
     v, ve = np.polyfit(T[m], Z[m], 1)[0], np.polyfit(exp[me, 0], exp[me, 1], 1)[0]

@@ -15,7 +15,8 @@ import numpy as np
 A = 1.0        # column width [m] (system/fillDict)
 G = 9.81
 HERE = os.path.dirname(os.path.abspath(__file__))
-DATA = os.path.join(HERE, "../../../../shared/validation/martin_moyce_1952.csv")
+# The experiment's data ship with the toolkit (data/validation/, source in its header).
+DATA = os.path.normpath(os.path.join(HERE, "../../../data/validation/martin_moyce_1952.csv"))
 
 
 def run_time(log):
@@ -26,12 +27,17 @@ def run_time(log):
 
 
 def experiment():
+    if not os.path.isfile(DATA):
+        sys.exit(f"frontError.py: the Martin & Moyce data {DATA} is missing "
+                 "(it is part of the repository: restore data/validation/)")
     rows = [l.split(",") for l in open(DATA) if l[:1].isdigit()]
     return np.array([[float(t), float(z)] for t, z in rows])
 
 
 def simulated(n):
     path = os.path.join(HERE, f"aOverDp{n}", "postProcessing", "front", "0", "front.dat")
+    if not os.path.isfile(path):
+        sys.exit(f"frontError.py: no front recorded for a/dp = {n}: {path} is missing (run ./Allrun)")
     d = np.loadtxt(path, comments="#")
     dp = A / n
     return d[:, 0] * math.sqrt(2 * G / A), (d[:, 1] + dp / 2) / A
@@ -53,7 +59,7 @@ def main(res):
         mre = np.mean(np.abs(zs - exp[:, 1]) / exp[:, 1])
         v = speed(T, Z)
         out.append((n, mre, v, v / vexp - 1, run_time(os.path.join(HERE, f"aOverDp{n}", "log.liquidSph"))))
-    lines = ["# Martin & Moyce (1952) dam break, check C4 (MODEL.md section 9)",
+    lines = ["# Martin & Moyce (1952) dam break, check C4 (docs/theory.md, Physical checks)",
              f"# experiment front speed dZ/dT over 1.5 <= T <= 3: {vexp:.4f}",
              "# a/dp  meanRelErrorZ  frontSpeed  speedError  wallTime[s]"]
     for n, mre, v, e, wt in out:

@@ -2,12 +2,16 @@
 """3D dam-break front (a = 0.2 m, a/dp = 20) against Martin & Moyce (1952)."""
 import math
 import os
+import sys
 
 import numpy as np
 
 A, DP, G = 0.2, 0.01, 9.81
 HERE = os.path.dirname(os.path.abspath(__file__))
-exp = np.array([[float(v) for v in l.split(",")] for l in open(os.path.join(HERE, "../../../../shared/validation/martin_moyce_1952.csv")) if l[:1].isdigit()])
+DATA = os.path.normpath(os.path.join(HERE, "../../../data/validation/martin_moyce_1952.csv"))  # ships with the toolkit
+if not os.path.isfile(DATA):
+    sys.exit(f"frontError3D.py: the Martin & Moyce data {DATA} is missing (it is part of the repository: restore data/validation/)")
+exp = np.array([[float(v) for v in l.split(",")] for l in open(DATA) if l[:1].isdigit()])
 d = np.loadtxt(os.path.join(HERE, "postProcessing/front/0/front.dat"), comments="#")
 T, Z = d[:, 0] * math.sqrt(2 * G / A), (d[:, 1] + DP / 2) / A
 zs = np.interp(exp[:, 0], T, Z)

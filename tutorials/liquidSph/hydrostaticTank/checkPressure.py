@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Check C1 (MODEL.md section 9): still water of depth H = 1 m.
+"""Check C1 (docs/theory.md, Physical checks): still water of depth H = 1 m.
 
 Pressure probes averaged over the last second against rho0 g z; every liquid
 particle of the last time folder inside the tank; no particle lost.
