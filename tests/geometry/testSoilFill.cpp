@@ -168,11 +168,14 @@ TEST_CASE("soil fill: poreWater spread puts free-water-sized particles in the po
         }
         ++pores;
         CHECK(L1.rho[k] / eos().density(L1.p[k]) == Approx(n).epsilon(1e-12));
-        CHECK(L1.m[k] == Approx(L1.rho[k] * 4 * dp * dp).epsilon(0.02));  // volume dp^2/n
+        CHECK(L1.m[k] == Approx(L1.rho[k] * 4 * dp * dp).epsilon(1e-12));  // its cell of the stretched lattice, dp^2/n
     }
     CHECK(pores == 50);
     CHECK(L1.size() == L0.size() - 200 + 50);
-    CHECK(m1 == Approx(m0).epsilon(1e-12));
+    // Each spread particle has the hydrostatic density of its own point, the
+    // lattice's points those of theirs: the masses differ by the Tait curve's
+    // curvature over the column, 1e-6. The exact statement is testPoreWater's.
+    CHECK(m1 == Approx(m0).epsilon(1e-5));
     CHECK(spread.regions[1].spreadFrom == 200);
     CHECK(spread.regions[1].spreadTo == 50);
     CHECK(spread.regions[1].inSoil == 50);

@@ -26,30 +26,51 @@ struct FillPoint {
     Real volume = 0;  // lattice volume dp^D unless set (spread pore water)
 };
 
-// poreWater spread: the liquid points of region `liq` inside soil region `soil`
-// are replaced by a lattice over their bounding box stretched by n^(-1/D) per
-// axis (rounded to whole counts), keeping the points whose dp-cell was a pore
-// point. The total mass is kept; each point takes the state of its old cell.
+// Per lattice point, the index of its newest particle of each phase.
+constexpr std::size_t none = std::size_t(-1);
+using PointSlots = std::array<std::size_t, 3>;
+std::size_t& slot(PointSlots& s, Phase ph) { return s[static_cast<int>(ph)]; }
+
+// The state a spread pore-water particle takes at its own point: its old
+// cell's pressure, moved along the hydrostatic profile when the region has one,
+// and the bulk density n rho(p).
 template <int D>
-void spreadPoreWater(std::vector<FillPoint<D>>& pts, const std::vector<std::size_t>& pore, Real n, Real dp) {
-    if (pore.empty()) return;
-    Aabb<D> b;
-    b.lo = b.hi = pts[pore.front()].x;
-    std::unordered_map<LatticeKey, std::size_t, LatticeKeyHash> cell;
-    Real mass = 0;
-    for (std::size_t q : pore) {
-        b.lo = b.lo.cwiseMin(pts[q].x);
-        b.hi = b.hi.cwiseMax(pts[q].x);
-        cell.emplace(pts[q].key, q);
-        mass += pts[q].rho * std::pow(dp, D);
+struct PoreState {
+    const TaitEOS* eos = nullptr;
+    Vec<D> up = Vec<D>::Zero();  // -g/|g|, zero when the region is not hydrostatic
+    Real gradient = 0;            // rho0 |g|: the hydrostatic pressure per unit height
+    Real n = 1;
+
+    void moveTo(FillPoint<D>& q, const Vec<D>& x) const {
+        q.p += gradient * up.dot(q.x - x);
+        q.rho = n * eos->density(q.p);
+        q.x = x;
     }
+};
+
+// poreWater spread: the liquid points of a liquid region inside a soil region
+// are replaced by a lattice stretched by n^(-1/D) per axis (rounded to whole
+// counts) over the two regions' common bounds, and the points that lie in both
+// shapes on a dp-cell of that liquid region are kept. Each particle's volume is
+// its cell of the stretched lattice, so the pore water is n rho V of the region
+// it fills, whatever the rounding and whether or not the region's faces lie on
+// the dp-lattice (issue 12): the dp-cells of a face that is not on the lattice
+// end up to dp/2 short of it or past it. The free water keeps its particles.
+template <int D, class CellOf>
+void spreadPoreWater(std::vector<FillPoint<D>>& pts, const std::vector<std::size_t>& pore, Real dp,
+                     const Shape<D>& liquid, const Shape<D>& soil, const PoreState<D>& state, CellOf&& liquidCell) {
+    if (pore.empty()) return;
+    const Aabb<D> lb = liquid.fillBounds(), sb = soil.fillBounds();
+    Aabb<D> b;
     std::array<long long, 3> count{1, 1, 1};
     Vec<D> step;
+    Real cellVolume = 1;
     for (int d = 0; d < D; ++d) {
-        b.lo[d] -= dp / 2;
-        b.hi[d] += dp / 2;
-        count[d] = std::max(1LL, std::llround((b.hi[d] - b.lo[d]) / dp * std::pow(n, Real(1) / D)));
+        b.lo[d] = std::max(lb.lo[d], sb.lo[d]);
+        b.hi[d] = std::min(lb.hi[d], sb.hi[d]);
+        count[d] = std::max(1LL, std::llround((b.hi[d] - b.lo[d]) / dp * std::pow(state.n, Real(1) / D)));
         step[d] = (b.hi[d] - b.lo[d]) / Real(count[d]);
+        cellVolume *= step[d];
     }
     std::vector<FillPoint<D>> added;
     std::array<long long, 3> k{0, 0, 0};
@@ -62,24 +83,18 @@ void spreadPoreWater(std::vector<FillPoint<D>>& pts, const std::vector<std::size
                     x[d] = b.lo[d] + (Real(k[d]) + Real(0.5)) * step[d];
                     key[d] = static_cast<long long>(std::floor(x[d] / dp));
                 }
-                const auto it = cell.find(key);
-                if (it == cell.end()) continue;
-                FillPoint<D> q = pts[it->second];
-                q.x = x;
+                if (!liquid.inside(x) || !soil.inside(x)) continue;
+                const std::size_t from = liquidCell(key);
+                if (from == none) continue;
+                FillPoint<D> q = pts[from];
+                state.moveTo(q, x);
+                q.volume = cellVolume;
                 added.push_back(q);
             }
     if (added.empty()) return;  // a pore region thinner than one stretched spacing: keep the lattice
     for (std::size_t q : pore) pts[q].alive = false;
-    Real addedMass = 0;
-    for (const auto& q : added) addedMass += q.rho;
-    for (auto& q : added) q.volume = mass / addedMass;  // m = rho volume sums to the old mass
     pts.insert(pts.end(), added.begin(), added.end());
 }
-
-// Per lattice point, the index of its newest particle of each phase.
-constexpr std::size_t none = std::size_t(-1);
-using PointSlots = std::array<std::size_t, 3>;
-std::size_t& slot(PointSlots& s, Phase ph) { return s[static_cast<int>(ph)]; }
 
 // Whether a new particle of phase `incoming` displaces one of phase `present`
 // at its point: its own phase, and wall against liquid or solid. Liquid and
@@ -253,7 +268,24 @@ FillResult<D> fillRegions(const FillSpec& spec, const FillEnvironment<D>& env) {
     }
     for (const auto& [regions, set] : poreSets) {
         const std::size_t before = pts.size();
-        spreadPoreWater<D>(pts, set, spec.regions[regions.second].soil.porosity, dp);
+        const RegionSpec& liquid = spec.regions[regions.first];
+        PoreState<D> state{&*env.eos, Vec<D>::Zero(), 0, spec.regions[regions.second].soil.porosity};
+        if (liquid.hydrostatic) {
+            state.up = -*env.g / env.g->norm();
+            state.gradient = env.eos->rho0 * env.g->norm();
+        }
+        // The dp-cell a spread point stands on: a live point of this liquid region,
+        // in this soil region or in none (a face off the lattice leaves a strip of
+        // the region on the free water's cells).
+        auto liquidCell = [&](const LatticeKey& key) {
+            const auto it = at.find(key);
+            if (it == at.end()) return none;
+            PointSlots& here = it->second;
+            const std::size_t q = slot(here, Phase::liquid), s = slot(here, Phase::solid);
+            if (q == none || !pts[q].alive || pts[q].region != regions.first) return none;
+            return s == none || !pts[s].alive || pts[s].region == regions.second ? q : none;
+        };
+        spreadPoreWater<D>(pts, set, dp, *shapes[regions.first], *shapes[regions.second], state, liquidCell);
         if (pts.size() == before) continue;  // kept on the lattice
         RegionReport& rep = out.regions[regions.first];
         rep.spreadFrom += set.size();

@@ -1,0 +1,150 @@
+// Pore water spread by sphFill (`poreWater spread`): the water in a soil region
+// is n rho V of that region for every porosity and region size, in 2D and 3D,
+// and the free water above it is the plain fill's (issue 12).
+#include "sph/dictionary/Dictionary.hpp"
+#include "sph/geometry/RegionFiller.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <sstream>
+#include <string>
+
+using sph::Real;
+
+namespace {
+
+constexpr Real rho0 = 1000, gAcc = 9.81, dp = 0.005;
+
+sph::TaitEOS eos() {
+    sph::TaitEOS e;
+    e.rho0 = rho0;
+    e.c0 = 20;
+    e.B = e.rho0 * e.c0 * e.c0 / e.gamma;
+    return e;
+}
+
+template <int D>
+sph::FillResult<D> fill(const std::string& body) {
+    sph::FillEnvironment<D> env;
+    env.eos = eos();
+    sph::Vec<D> g = sph::Vec<D>::Zero();
+    g[1] = -gAcc;
+    env.g = g;
+    const std::string header = "FoamFile { version 2.0; format ascii; class dictionary; object fillDict; }\n";
+    return sph::fillRegions<D>(sph::readFillSpec(sph::Dictionary::fromString(header + body, "fillDict")), env);
+}
+
+std::string vec(int D, Real x, Real y, Real z) {
+    std::ostringstream s;
+    s.precision(17);
+    s << '(' << x << ' ' << y;
+    if (D == 3) s << ' ' << z;
+    s << ')';
+    return s.str();
+}
+
+// A soil box (width w, height h, depth w in 3D) on a floor, under a liquid
+// region twice as high; pore water on the lattice or spread.
+template <int D>
+sph::FillResult<D> soilUnderWater(Real n, Real w, Real h, bool hydrostatic, bool spread) {
+    char por[32];
+    std::snprintf(por, sizeof por, "%.2f", n);
+    std::ostringstream b;
+    b << "dimension " << D << "; dp " << dp << "; regions { "
+      << "floor { shape box; min " << vec(D, 0, -3 * dp, 0) << "; max " << vec(D, w, 0, w) << "; phase wall; mode fill; } "
+      << "soil { shape box; min " << vec(D, 0, 0, 0) << "; max " << vec(D, w, h, w)
+      << "; phase solid; mode fill; porosity " << por << "; soilDensity 2560; hydraulicConductivity 1e-2; } "
+      << "water { shape box; min " << vec(D, 0, 0, 0) << "; max " << vec(D, w, 2 * h, w)
+      << "; phase liquid; mode fill; hydrostatic " << (hydrostatic ? "yes" : "no") << ';'
+      << (spread ? " poreWater spread;" : "") << " } }";
+    return fill<D>(b.str());
+}
+
+template <int D>
+bool inBox(const sph::Vec<D>& x, Real w, Real h) {
+    for (int d = 0; d < D; ++d)
+        if (x[d] < 0 || x[d] >= (d == 1 ? h : w)) return false;
+    return true;
+}
+
+// Over n = 0.05 ... 0.95 in steps of 0.01 and three heights (on the lattice, and
+// faces 0.3 dp past and 0.42 dp short of it): the spread water in the soil box
+// is n V at its own density (rho0 without hydrostatics: theta = n to round-off),
+// each particle at bulk density n rho(p), and the free water is the lattice fill's.
+template <int D>
+void sweep(Real w) {
+    const sph::TaitEOS e = eos();
+    for (Real h : {16 * dp, 16.3 * dp, 15.58 * dp}) {
+        Real worstTheta = 0, worstVolume = 0, worstDensity = 0;
+        std::size_t freeMismatch = 0;
+        for (int percent = 5; percent <= 95; ++percent) {
+            const Real n = percent / Real(100);
+            const Real V = (D == 3 ? w * w : w) * h;
+            const auto still = soilUnderWater<D>(n, w, h, false, true);
+            Real theta = 0;
+            for (std::size_t k = 0; k < still.particles.liquid.size(); ++k)
+                if (inBox<D>(still.particles.liquid.x[k], w, h)) theta += still.particles.liquid.m[k] / rho0 / V;
+            worstTheta = std::max(worstTheta, std::abs(theta - n));
+
+            const auto spread = soilUnderWater<D>(n, w, h, true, true);
+            const auto lattice = soilUnderWater<D>(n, w, h, true, false);
+            const auto& L = spread.particles.liquid;
+            Real volume = 0;  // water volume at its own pressure: sum m / rho(p)
+            std::size_t freeCount = 0;
+            for (std::size_t k = 0; k < L.size(); ++k) {
+                if (inBox<D>(L.x[k], w, h)) {
+                    volume += L.m[k] / e.density(L.p[k]);
+                    worstDensity = std::max(worstDensity, std::abs(L.rho[k] / (n * e.density(L.p[k])) - 1));
+                } else {
+                    ++freeCount;
+                }
+            }
+            worstVolume = std::max(worstVolume, std::abs(volume / (n * V) - 1));
+            // The free water: the plain fill's particles above the soil, in the same order.
+            const auto& F = lattice.particles.liquid;
+            std::size_t f = 0, matched = 0;
+            for (std::size_t k = 0; k < F.size(); ++k) {
+                if (inBox<D>(F.x[k], w, h)) continue;
+                while (f < L.size() && inBox<D>(L.x[f], w, h)) ++f;
+                if (f < L.size() && (L.x[f] - F.x[k]).norm() < 1e-12 && L.m[f] == F.m[k] && L.p[f] == F.p[k]) ++matched;
+                ++f;
+            }
+            if (matched != freeCount) ++freeMismatch;
+        }
+        INFO("D = " << D << ", soil height " << h / dp << " dp");
+        CHECK(worstTheta < 1e-12);
+        CHECK(worstVolume < 1e-9);
+        CHECK(worstDensity < 1e-12);
+        CHECK(freeMismatch == 0);
+    }
+}
+
+}  // namespace
+
+TEST_CASE("pore water spread: theta = n for every porosity and region size, free water unchanged",
+          "[geometry][soil]") {
+    sweep<2>(8 * dp);
+    sweep<2>(8.6 * dp);  // a width off the lattice too
+    sweep<3>(6 * dp);
+}
+
+TEST_CASE("pore water spread: a soil face off the lattice gets no extra or missing row", "[geometry][soil]") {
+    // A soil box 15.58 dp high holds 16 rows of dp-cells, 0.42 dp past its top
+    // face: the old fill spread those cells' mass, 2.7 % more than n rho V.
+    const Real n = 0.12, w = 8 * dp, h = 15.58 * dp;
+    const auto r = soilUnderWater<2>(n, w, h, false, true);
+    Real inSoil = 0, above = 0;
+    for (std::size_t k = 0; k < r.particles.liquid.size(); ++k) {
+        const auto& x = r.particles.liquid.x[k];
+        if (x[1] < h) {
+            inSoil += r.particles.liquid.m[k];
+            CHECK(x[1] > 0);
+        } else {
+            above += r.particles.liquid.m[k];
+        }
+    }
+    CHECK(inSoil == Approx(n * rho0 * w * h).epsilon(1e-12));
+    // The free water keeps the dp-cells above the soil's: rows 16.5 ... 30.5 dp.
+    CHECK(above == Approx(rho0 * dp * dp * 8 * 15).epsilon(1e-12));
+}
