@@ -1,5 +1,6 @@
 // Tests for the sphFill geometry (lattice, shapes, region filler) and, through
 // their binaries, the case utilities sphFill, sphDictionary and sphListTimes.
+#include "../support/FillEnvironment.hpp"
 #include "../support/ScratchDir.hpp"
 #include "sph/dictionary/Dictionary.hpp"
 #include "sph/geometry/RegionFiller.hpp"
@@ -32,14 +33,7 @@ sph::FillSpec specOf(const std::string& body, Real smoothingLength = 1.3) {
     return sph::readFillSpec(sph::Dictionary::fromString(header + body, "fillDict"), smoothingLength);
 }
 
-sph::TaitEOS water() {
-    sph::TaitEOS e;
-    e.rho0 = 1000;
-    e.gamma = 7;
-    e.c0 = 20;
-    e.B = e.rho0 * e.c0 * e.c0 / e.gamma;
-    return e;
-}
+sph::TaitEOS water() { return sph::testsupport::fillWater(); }
 
 template <int D>
 sph::FillEnvironment<D> envOf(const std::string& caseDir = ".") {

@@ -1,6 +1,7 @@
 // Pore water spread by sphFill (`poreWater spread`): the water in a soil region
 // is n rho V of that region for every porosity and region size, in 2D and 3D,
 // and the free water above it is the plain fill's (issue 12).
+#include "../support/FillEnvironment.hpp"
 #include "sph/dictionary/Dictionary.hpp"
 #include "sph/geometry/RegionFiller.hpp"
 
@@ -14,25 +15,15 @@ using sph::Real;
 
 namespace {
 
-constexpr Real rho0 = 1000, gAcc = 9.81, dp = 0.005;
+constexpr Real rho0 = 1000, dp = 0.005;  // rho0 as fillWater()'s
 
-sph::TaitEOS eos() {
-    sph::TaitEOS e;
-    e.rho0 = rho0;
-    e.c0 = 20;
-    e.B = e.rho0 * e.c0 * e.c0 / e.gamma;
-    return e;
-}
+sph::TaitEOS eos() { return sph::testsupport::fillWater(); }
 
 template <int D>
 sph::FillResult<D> fill(const std::string& body) {
-    sph::FillEnvironment<D> env;
-    env.eos = eos();
-    sph::Vec<D> g = sph::Vec<D>::Zero();
-    g[1] = -gAcc;
-    env.g = g;
     const std::string header = "FoamFile { version 2.0; format ascii; class dictionary; object fillDict; }\n";
-    return sph::fillRegions<D>(sph::readFillSpec(sph::Dictionary::fromString(header + body, "fillDict")), env);
+    return sph::fillRegions<D>(sph::readFillSpec(sph::Dictionary::fromString(header + body, "fillDict")),
+                               sph::testsupport::fillEnvironment<D>());
 }
 
 std::string vec(int D, Real x, Real y, Real z) {

@@ -1,6 +1,7 @@
 // Tests for soil (solid) regions in fillDict: the physical keys, the dry
 // density and soil fields, K from kappa, and liquid sharing the soil's points
 // (bulk density n rho, pressure of free water) in either region order.
+#include "../support/FillEnvironment.hpp"
 #include "sph/dictionary/Dictionary.hpp"
 #include "sph/geometry/RegionFiller.hpp"
 #include "sph/io/ParticleFile.hpp"
@@ -22,30 +23,12 @@ using sph::Real;
 namespace {
 
 const std::string header = "FoamFile { version 2.0; format ascii; class dictionary; object fillDict; }\n";
-constexpr Real rho0 = 1000, gAcc = 9.81, mu = 1e-3;
+constexpr Real rho0 = 1000, gAcc = 9.81, mu = 1e-3;  // fillEnvironment()'s water and gravity
 
 template <int D>
-sph::FillEnvironment<D> envOf(bool withMu = true) {
-    sph::FillEnvironment<D> env;
-    sph::TaitEOS e;
-    e.rho0 = rho0;
-    e.c0 = 20;
-    e.B = e.rho0 * e.c0 * e.c0 / e.gamma;
-    env.eos = e;
-    if (withMu) env.mu = mu;
-    sph::Vec<D> g = sph::Vec<D>::Zero();
-    g[1] = -gAcc;
-    env.g = g;
-    return env;
-}
+sph::FillEnvironment<D> envOf(bool withMu = true) { return sph::testsupport::fillEnvironment<D>(withMu); }
 
-sph::TaitEOS eos() {
-    sph::TaitEOS e;
-    e.rho0 = rho0;
-    e.c0 = 20;
-    e.B = e.rho0 * e.c0 * e.c0 / e.gamma;
-    return e;
-}
+sph::TaitEOS eos() { return sph::testsupport::fillWater(); }
 
 template <int D>
 sph::FillResult<D> fill(const std::string& body, const sph::FillEnvironment<D>& env = envOf<D>()) {
