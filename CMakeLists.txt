@@ -1,4 +1,8 @@
 cmake_minimum_required(VERSION 3.16)
+# Test names with spaces (ctest -R "example plugin").
+if(POLICY CMP0110)
+  cmake_policy(SET CMP0110 NEW)
+endif()
 project(soilSPH VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -17,10 +21,20 @@ find_package(VTK REQUIRED COMPONENTS IOGeometry IOLegacy CommonCore CommonDataMo
 
 # Applications land in build/bin so tutorials can put one folder on PATH.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+add_compile_options(-Wall -Wextra)
+
+# Installed layout (cmake --install build --prefix DIR): bin/, lib/ (shared
+# libraries), include/sph/, lib/cmake/soilSPH/ (find_package), etc/bashrc,
+# share/soilSPH/{tutorials,data}. Installed programs find the libraries
+# relative to themselves, so the tree can be moved.
+include(GNUInstallDirs)
+file(RELATIVE_PATH SPH_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${SPH_BIN_TO_LIB};$ORIGIN")
 
 add_subdirectory(libraries)
 add_subdirectory(applications)
 add_subdirectory(benchmarks)
+include(cmake/Install.cmake)
 
 option(SOILSPH_BUILD_TESTS "Build the Catch2 test suite" ON)
 if(SOILSPH_BUILD_TESTS)

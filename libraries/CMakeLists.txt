@@ -1,9 +1,14 @@
-# The core library. Dictionary parsing is its own target so that utilities
-# that only read dictionaries stay light.
+# The core libraries, shared so that plugin libraries (controlDict's libs) and
+# the applications see one set of run-time selection tables, and so that every
+# type's self-registration runs (a static archive drops the unreferenced files
+# that hold them). Dictionary parsing is its own library so that utilities that
+# only read dictionaries stay light.
 add_subdirectory(sph/dictionary)
 
-add_library(sphCore STATIC
+add_library(sphCore SHARED
     sph/app/Arguments.cpp
+    sph/app/Libraries.cpp
+    sph/core/RunTimeSelection.cpp
     sph/functionObjects/FunctionObject.cpp
     sph/functionObjects/FunctionObjectFactory.cpp
     sph/io/ParticleFile.cpp
@@ -12,15 +17,27 @@ add_library(sphCore STATIC
     sph/solver/CaseRunner.cpp
     sph/solver/LiquidSolver.cpp
     sph/soil/GreenAmpt.cpp
+    sph/soil/PermeabilityLaw.cpp
     sph/soil/SoilProperties.cpp
     sph/soil/SoilWaterSolver.cpp
+    sph/soil/SuctionLaw.cpp
     sph/soil/UnsaturatedSoil.cpp
     sph/solver/Schemes.cpp
     sph/time/TimeControl.cpp
 )
-file(GLOB SPH_FUNCTION_OBJECTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sph/functionObjects/types/*.cpp)
-target_sources(sphCore PRIVATE ${SPH_FUNCTION_OBJECTS})
-target_include_directories(sphCore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sphCore PUBLIC sphDictionary Eigen3::Eigen OpenMP::OpenMP_CXX Boost::program_options)
-target_compile_options(sphCore PUBLIC -Wall -Wextra)
+# Registered types: one file each, found by folder (no list to edit).
+file(GLOB SPH_REGISTERED_TYPES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/sph/functionObjects/types/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/sph/soil/permeabilityLaws/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/sph/soil/suctionLaws/*.cpp)
+target_sources(sphCore PRIVATE ${SPH_REGISTERED_TYPES})
+target_include_directories(sphCore PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(sphCore PUBLIC sphDictionary Eigen3::Eigen OpenMP::OpenMP_CXX Boost::program_options PRIVATE ${CMAKE_DL_LIBS})
+target_compile_options(sphCore PRIVATE -Wall -Wextra)
 add_subdirectory(sph/geometry)
+
+set_target_properties(sphDictionary sphCore sphGeometry PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+install(TARGETS sphDictionary sphCore sphGeometry EXPORT soilSPHTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY sph DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")

@@ -3,6 +3,7 @@ include(Catch)
 
 # One executable; tests/ mirrors libraries/sph/.
 file(GLOB_RECURSE SPH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
+list(FILTER SPH_TEST_SOURCES EXCLUDE REGEX "/app/plugins/")
 add_executable(sphTests testMain.cpp ${SPH_TEST_SOURCES})
 target_link_libraries(sphTests PRIVATE sphCore Catch2::Catch2 ${VTK_LIBRARIES})
 target_compile_definitions(sphTests PRIVATE SPH_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
@@ -10,3 +11,13 @@ target_compile_definitions(sphTests PRIVATE SPH_BIN_DIR="${CMAKE_BINARY_DIR}/bin
 vtk_module_autoinit(TARGETS sphTests MODULES ${VTK_LIBRARIES})
 catch_discover_tests(sphTests PROPERTIES LABELS unit)
 target_link_libraries(sphTests PRIVATE sphGeometry)
+
+# Plugin libraries that the loader's tests (app/testLibraries.cpp) load with dlopen.
+foreach(plugin TestPlugin DuplicatePlugin MissingSymbolPlugin)
+  add_library(sph${plugin} MODULE app/plugins/${plugin}.cpp)
+  target_link_libraries(sph${plugin} PRIVATE sphCore)
+  set_target_properties(sph${plugin} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+  add_dependencies(sphTests sph${plugin})
+endforeach()
+target_compile_definitions(sphTests PRIVATE SPH_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins")
+

@@ -19,12 +19,11 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-UnsaturatedSoil paperSand() {  // MODEL.md §10
-    UnsaturatedSoil u;
-    u.retention = {0.045, 0.430};
-    u.permeability.type = PhasePermeability::Type::vanGenuchtenMualem;
-    u.suction.type = Suction::Type::Hazen;
-    return u;
+// The paper's sand (MODEL.md §10), read as a case gives it.
+UnsaturatedSoil paperSand() {
+    return UnsaturatedSoil::read(Dictionary::fromString(
+        "waterContent { thetaR 0.045; thetaS 0.43; }\npermeability { type vanGenuchtenMualem; psi 2.68; xi 0.5; }\n"
+        "suction { type Hazen; C 1.5e-5; D10 3.84e-5; }\n", "constant/soilProperties"));
 }
 
 }  // namespace
@@ -40,7 +39,9 @@ TEST_CASE("normalised water content is clamped to [0, 1]", "[soil][unsaturated]"
 }
 
 TEST_CASE("van Genuchten-Mualem phase permeability", "[soil][unsaturated]") {
-    const PhasePermeability k = paperSand().permeability;
+    const UnsaturatedSoil sand = paperSand();
+    const PermeabilityLaw& k = *sand.permeability;
+    CHECK(k.reducesFlow());
     CHECK(k.relative(1) == Approx(1).epsilon(1e-12));
     // Theta = 0.5: m = 1 - 1/2.68 = 0.626866; 0.5^(1/m) = 0.330968;
     // (1 - 0.330968)^m = 0.777282; 0.5^0.5 (1 - 0.777282)^2 = 0.0350747.
@@ -48,29 +49,49 @@ TEST_CASE("van Genuchten-Mualem phase permeability", "[soil][unsaturated]") {
     // Small Theta: k_r -> m^2 Theta^(xi + 2/m).
     const Real m = 1 - 1 / 2.68, T = 0.01;
     CHECK(k.relative(T) == Approx(m * m * std::pow(T, 0.5 + 2 / m)).epsilon(1e-3));
-    // Monotone, and floored (the drag rate stays finite as Theta -> 0).
+    // Monotone, and floored at minRelative's default 1e-9 (the drag rate stays finite as Theta -> 0).
     Real last = 0;
     for (Real T2 = 0.01; T2 <= 1; T2 += 0.01) {
         CHECK(k.relative(T2) > last);
         last = k.relative(T2);
     }
-    CHECK(k.relative(0) == k.minRelative);
+    CHECK(k.relative(0) == 1e-9);
     CHECK(std::isfinite(1 / k.relative(0)));
-    PhasePermeability absolute;
-    CHECK(absolute.relative(0) == 1);
-    CHECK(absolute.relative(0.3) == 1);
+    // The loop the solver calls divides each rate by k_r of its own Theta.
+    const std::vector<Real> Theta{0, 0.5, 1};
+    std::vector<Real> rate{2, 2, 2};
+    k.divideRates(Theta, rate);
+    CHECK(rate[0] == Approx(2 / 1e-9));
+    CHECK(rate[1] == Approx(2 / 0.0350747).epsilon(1e-5));
+    CHECK(rate[2] == Approx(2));
+    const UnsaturatedSoil absolute = UnsaturatedSoil::read(Dictionary::fromString("waterContent { thetaR 0; thetaS 0.4; }\n"));
+    REQUIRE(absolute.permeability);
+    CHECK_FALSE(absolute.reducesFlow());
+    CHECK(absolute.permeability->relative(0) == 1);
+    CHECK(absolute.permeability->relative(0.3) == 1);
 }
 
 TEST_CASE("Hazen suction", "[soil][unsaturated]") {
-    const Suction s = paperSand().suction;
+    const UnsaturatedSoil sand = paperSand();
+    const SuctionLaw& s = *sand.suction;
+    const Real rhoG = 1000 * 9.81;
     // MODEL.md §6: h_c = (C/D10)(1 - n)/n = 0.415 m at n = 0.485.
-    CHECK(s.capillaryHeight(0.485) == Approx(0.415).epsilon(1e-3));
-    CHECK(s.capillaryHeight(1) == 0);  // free liquid
-    CHECK(s.suction(1000, 9.81, 0.485, 0) == Approx(1000 * 9.81 * 0.414788).epsilon(1e-5));
-    CHECK(s.suction(1000, 9.81, 0.485, 1) == 0);
-    CHECK(s.suction(1000, 9.81, 0.485, 0.25) == Approx(0.75 * s.suction(1000, 9.81, 0.485, 0)));
-    Suction none;
-    CHECK(none.suction(1000, 9.81, 0.485, 0) == 0);
+    CHECK(s.suction(rhoG, 0.485, 0) == Approx(rhoG * 0.414788).epsilon(1e-5));
+    CHECK(s.suction(rhoG, 1, 0) == 0);  // free liquid
+    CHECK(s.suction(rhoG, 0.485, 1) == 0);
+    CHECK(s.suction(rhoG, 0.485, 0.25) == Approx(0.75 * s.suction(rhoG, 0.485, 0)));
+    // The loop the solver calls: S(n_i, Theta_i) and the dry pull S(n_i, 0).
+    const std::vector<Real> n{0.485, 0.3, 1}, Theta{0.25, 0, 0};
+    std::vector<Real> S(3), dry(3);
+    s.suctions(rhoG, n, Theta, S, dry);
+    CHECK(S[0] == Approx(0.75 * rhoG * 0.414788).epsilon(1e-5));
+    CHECK(dry[0] == Approx(rhoG * 0.414788).epsilon(1e-5));
+    CHECK(S[1] == Approx(rhoG * 1.5e-5 / 3.84e-5 * 0.7 / 0.3));
+    CHECK(S[2] == 0);
+    const UnsaturatedSoil none = UnsaturatedSoil::read(Dictionary::fromString("waterContent { thetaR 0; thetaS 0.4; }\n"));
+    REQUIRE(none.suction);
+    CHECK_FALSE(none.suctionActs());
+    CHECK(none.suction->suction(rhoG, 0.485, 0) == 0);
 }
 
 TEST_CASE("unsaturated soil input errors name the line and the choices", "[soil][unsaturated][input]") {
@@ -97,8 +118,7 @@ TEST_CASE("unsaturated soil input errors name the line and the choices", "[soil]
         const UnsaturatedSoil u = read("waterContent { thetaR 0.045; thetaS 0.43; }\npermeability { type vanGenuchtenMualem; psi 2.68; xi 0.5; }\n"
                                        "suction { type Hazen; C 1.5e-5; D10 3.84e-5; }\n");
         CHECK(u.active());
-        CHECK(u.permeability.psi == 2.68);
-        CHECK(u.suction.D10 == 3.84e-5);
+        CHECK_THAT(u.summary(), Contains("van Genuchten-Mualem (psi 2.68, xi 0.5") && Contains("Hazen (C 1.5e-05 m^2, D10 3.84e-05 m)"));
     }
 }
 

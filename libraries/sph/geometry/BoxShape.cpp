@@ -54,4 +54,13 @@ template class BoxShape<3>;
 template std::unique_ptr<Shape<2>> readBoxShape<2>(const Dictionary&, Real, bool);
 template std::unique_ptr<Shape<3>> readBoxShape<3>(const Dictionary&, Real, bool);
 
+namespace {
+template <int D>
+std::unique_ptr<Shape<D>> boxReader(const Dictionary& r, Real dp, bool wallMode, const std::string&) {
+    r.checkKeys(regionKeysWith({"min", "max", "open"}));
+    return readBoxShape<D>(r, dp, wallMode);
+}
+const bool registered = ShapeSelection<2>::add("box", boxReader<2>) && ShapeSelection<3>::add("box", boxReader<3>);
+}  // namespace
+
 }  // namespace sph

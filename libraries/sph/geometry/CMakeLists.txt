@@ -3,7 +3,7 @@
 # vtkImplicitPolyDataDistance, which the top-level component list lacks.
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOGeometry FiltersCore)
 
-add_library(sphGeometry STATIC
+add_library(sphGeometry SHARED
   BoxShape.cpp
   CylinderShape.cpp
   StlShape.cpp

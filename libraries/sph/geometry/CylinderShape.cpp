@@ -75,4 +75,13 @@ template class CylinderShape<3>;
 template std::unique_ptr<Shape<2>> readCylinderShape<2>(const Dictionary&, Real, bool);
 template std::unique_ptr<Shape<3>> readCylinderShape<3>(const Dictionary&, Real, bool);
 
+namespace {
+template <int D>
+std::unique_ptr<Shape<D>> cylinderReader(const Dictionary& r, Real dp, bool wallMode, const std::string&) {
+    r.checkKeys(D == 3 ? regionKeysWith({"centre", "radius", "axis", "length", "open"}) : regionKeysWith({"centre", "radius"}));
+    return readCylinderShape<D>(r, dp, wallMode);
+}
+const bool registered = ShapeSelection<2>::add("cylinder", cylinderReader<2>) && ShapeSelection<3>::add("cylinder", cylinderReader<3>);
+}  // namespace
+
 }  // namespace sph

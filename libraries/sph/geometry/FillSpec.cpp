@@ -95,7 +95,7 @@ RegionSpec readRegion(const Dictionary& r, const std::string& name, int dim) {
 }  // namespace
 
 FillSpec readFillSpec(const Dictionary& d, Real smoothingLength) {
-    d.checkKeys({"dimension", "dp", "wallLayers", "regions"});
+    d.checkKeys({"dimension", "dp", "wallLayers", "regions", "libs"});  // libs: loaded by the caller (sphFill) first
     FillSpec s;
     s.dimension = d.get<int>("dimension");
     if (s.dimension != 2 && s.dimension != 3) d.fail("dimension", "must be 2 or 3");

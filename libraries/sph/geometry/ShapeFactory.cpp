@@ -1,12 +1,17 @@
-// Picks a region's shape by name and checks its keywords, so a typo in a
-// shape parameter is an error instead of a silently ignored line.
-#include "sph/geometry/BoxShape.hpp"
-#include "sph/geometry/CylinderShape.hpp"
-#include "sph/geometry/SoilSpec.hpp"
-#include "sph/geometry/StlShape.hpp"
+// Picks a region's shape by name from the registered shapes; each shape checks
+// its keywords, so a typo in a shape parameter is an error instead of a
+// silently ignored line.
+#include "sph/geometry/Shape.hpp"
+
 #include "sph/dictionary/Dictionary.hpp"
+#include "sph/geometry/SoilSpec.hpp"
 
 namespace sph {
+
+template class RunTimeSelection<Shape<2>, const Dictionary&, Real, bool, const std::string&>;
+template class RunTimeSelection<Shape<3>, const Dictionary&, Real, bool, const std::string&>;
+
+std::vector<std::string> shapeNames() { return ShapeSelection<2>::names(); }
 
 const std::vector<std::string>& commonRegionKeys() {
     static const std::vector<std::string> keys = [] {
@@ -17,26 +22,15 @@ const std::vector<std::string>& commonRegionKeys() {
     return keys;
 }
 
-namespace {
-
-std::vector<std::string> shapeKeys(const std::string& shape, int dim) {
-    if (shape == "box") return {"min", "max", "open"};
-    if (shape == "cylinder") return dim == 3 ? std::vector<std::string>{"centre", "radius", "axis", "length", "open"}
-                                             : std::vector<std::string>{"centre", "radius"};
-    return {"file"};
+std::vector<std::string> regionKeysWith(const std::vector<std::string>& shapeKeys) {
+    std::vector<std::string> k = commonRegionKeys();
+    k.insert(k.end(), shapeKeys.begin(), shapeKeys.end());
+    return k;
 }
-
-}  // namespace
 
 template <int D>
 std::unique_ptr<Shape<D>> makeShape(const Dictionary& r, Real dp, bool wallMode, const std::string& caseDir) {
-    const std::string shape = r.getWord("shape", shapeNames());
-    std::vector<std::string> allowed = commonRegionKeys();
-    for (const auto& k : shapeKeys(shape, D)) allowed.push_back(k);
-    r.checkKeys(allowed);
-    if (shape == "box") return readBoxShape<D>(r, dp, wallMode);
-    if (shape == "cylinder") return readCylinderShape<D>(r, dp, wallMode);
-    return readStlShape<D>(r, dp, caseDir);
+    return ShapeSelection<D>::make(r.getWord("shape", shapeNames()), r, dp, wallMode, caseDir);
 }
 
 template std::unique_ptr<Shape<2>> makeShape<2>(const Dictionary&, Real, bool, const std::string&);

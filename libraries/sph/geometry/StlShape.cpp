@@ -70,4 +70,13 @@ std::unique_ptr<Shape<D>> readStlShape(const Dictionary& r, Real dp, const std::
 template std::unique_ptr<Shape<2>> readStlShape<2>(const Dictionary&, Real, const std::string&);
 template std::unique_ptr<Shape<3>> readStlShape<3>(const Dictionary&, Real, const std::string&);
 
+namespace {
+template <int D>
+std::unique_ptr<Shape<D>> stlReader(const Dictionary& r, Real dp, bool, const std::string& caseDir) {
+    r.checkKeys(regionKeysWith({"file"}));
+    return readStlShape<D>(r, dp, caseDir);
+}
+const bool registered = ShapeSelection<2>::add("stl", stlReader<2>) && ShapeSelection<3>::add("stl", stlReader<3>);
+}  // namespace
+
 }  // namespace sph

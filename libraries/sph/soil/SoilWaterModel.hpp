@@ -198,31 +198,29 @@ private:
         w_.theta.resize(n);
         w_.dryPull.resize(n);
         w_.soilPorosity.resize(n);
-        suction_.resize(n);
+        suction_.resize(n);  // stays 0 without a suction law
+        Theta_.resize(n);
     }
 
     bool unsaturated() const { return sp_.unsaturated.active(); }
-    bool suctionOn() const { return sp_.unsaturated.suction.type != Suction::Type::none; }
+    bool suctionOn() const { return sp_.unsaturated.suctionActs(); }
 
     // Modifications 3 and 4 at the current positions: Theta from the water
     // content, the drag rate divided by k_r(Theta), the suction S(n, Theta).
+    // Each law is one call over all particles (PermeabilityLaw.hpp).
+    // h_c is the soil's (its pores'), not the smoothed field's: at the soil
+    // surface the field rises towards 1 over 2h and h_c(n) towards 0, which
+    // held the first few dp of a suction front 20 % behind Green-Ampt; so the
+    // suction law reads soilPorosity.
     void partialSaturation(Particles<D>& p) {
         auto& L = p.liquid;
         soil::waterContent<D, K>(L, w_, liqList_, lp_.eos.rho0);
         const auto& u = sp_.unsaturated;
-        const Real rho0 = lp_.eos.rho0, g = g_.norm();
-        auto& beta = L.field("dragRate");
         const long N = static_cast<long>(L.size());
 #pragma omp parallel for schedule(static)
-        for (long i = 0; i < N; ++i) {
-            const Real Theta = u.retention.normalised(w_.theta[i]);
-            beta[i] /= u.permeability.relative(Theta);
-            // h_c is the soil's (its pores'), not the smoothed field's: at the soil
-            // surface the field rises towards 1 over 2h and h_c(n) towards 0, which
-            // held the first few dp of a suction front 20 % behind Green-Ampt.
-            suction_[i] = u.suction.suction(rho0, g, w_.soilPorosity[i], Theta);
-            w_.dryPull[i] = u.suction.suction(rho0, g, w_.soilPorosity[i], 0);
-        }
+        for (long i = 0; i < N; ++i) Theta_[i] = u.retention.normalised(w_.theta[i]);
+        if (u.reducesFlow()) u.permeability->divideRates(Theta_, L.field("dragRate"));
+        if (u.suctionActs()) u.suction->suctions(lp_.eos.rho0 * g_.norm(), w_.soilPorosity, Theta_, suction_, w_.dryPull);
         L.field("waterContent") = w_.theta;
         L.field("suction") = suction_;
     }
@@ -464,6 +462,7 @@ private:
     soil::LiquidWork<D> w_;
     std::vector<Real> wallVolume_, wallNEff_;
     std::vector<Real> suction_;  // S per liquid particle (partly saturated soil only)
+    std::vector<Real> Theta_;    // normalised water content (partly saturated soil only)
     std::vector<char> buffer_;   // 1: in the outflow buffer (empty without one)
     std::vector<Vec<D>> mirror_; // where a buffer particle reads its velocity
     soil::SoilDensityParams<D> dens_;

@@ -1,5 +1,6 @@
 #include "sph/soil/SoilWaterSolver.hpp"
 
+#include "sph/app/Libraries.hpp"
 #include "sph/dictionary/Dictionary.hpp"
 #include "sph/dictionary/InputError.hpp"
 #include "sph/kernels/KernelList.hpp"
@@ -42,7 +43,7 @@ std::unique_ptr<StepModel<D>> makeSoilWaterModel(const std::string& caseDir, Rea
                          "comes from the continuity equation; use densityMethod continuity", caseDir + "/system/sphSchemes", 0);
     const SoilProperties sp = std::filesystem::exists(spFile) ? SoilProperties::read(Dictionary::fromFile(spFile)) : SoilProperties{};
     if (!g.norm()) throw InputError("the seepage drag n g/K needs gravity: constant/g is zero", caseDir + "/constant/g", 0);
-    if (sp.unsaturated.suction.type != Suction::Type::none && s.pressureGradient != "default" && s.pressureGradient != "volume")
+    if (sp.unsaturated.suctionActs() && s.pressureGradient != "default" && s.pressureGradient != "volume")
         throw InputError("suction needs pressureGradient volume (the dry-soil tension is its boundary condition at a wetting front); "
                          "this case has pressureGradient " + s.pressureGradient, caseDir + "/system/sphSchemes", 0);
     // Default with soil: the volume form (see SoilLoops.hpp).
@@ -67,6 +68,7 @@ std::unique_ptr<StepModel<D>> makeSoilWaterModel(const std::string& caseDir, Rea
 
 int runSoilWaterSolver(const std::string& application, const AppArguments& args) {
     const Dictionary controlDict = Dictionary::fromFile(args.caseDir + "/system/controlDict");
+    loadLibraries(controlDict, args.caseDir);  // first: the case may name their types
     const TimeControl tc = TimeControl::read(controlDict);
     std::string start;
     const int dim = caseDimension(args.caseDir, tc, start);

@@ -3,7 +3,6 @@
 #include "sph/dictionary/Dictionary.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <sstream>
 
 namespace sph {
@@ -12,44 +11,28 @@ Real WaterRetention::normalised(Real theta) const {
     return std::clamp((theta - thetaR) / (thetaS - thetaR), Real(0), Real(1));
 }
 
-Real PhasePermeability::relative(Real Theta) const {
-    if (type == Type::absolute) return 1;
-    const Real m = 1 - 1 / psi;
-    const Real inner = 1 - std::pow(1 - std::pow(Theta, 1 / m), m);
-    return std::max(minRelative, std::pow(Theta, xi) * inner * inner);
+namespace {
+
+// The law a sub-dictionary `key { type <name>; ... }` names, or `fallback`
+// when the entry is absent; an unknown name lists every registered law.
+template <class Base>
+std::shared_ptr<const Base> readLaw(const Dictionary& d, const std::string& key, const std::string& fallback) {
+    using Selection = RunTimeSelection<Base, const Dictionary&>;
+    if (const Dictionary* p = d.subDictPtr(key)) return Selection::make(p->getWord("type", Selection::names()), *p);
+    if (d.found(key)) {
+        std::string names;
+        for (const auto& n : Selection::names()) names += (names.empty() ? "" : ", ") + n;
+        d.fail(key, "expected a sub-dictionary { type " + fallback + "; ... }; registered types: " + names);
+    }
+    return Selection::make(fallback, Dictionary::fromString("type " + fallback + ";", d.fileName()));
 }
 
-Real Suction::capillaryHeight(Real n) const {
-    if (type == Type::none || n >= 1) return 0;
-    return C / D10 * (1 - n) / n;
-}
+}  // namespace
 
 UnsaturatedSoil UnsaturatedSoil::read(const Dictionary& d) {
     UnsaturatedSoil u;
-    if (const Dictionary* p = d.subDictPtr("permeability")) {
-        // The coefficients may stay in the file when the type is switched off.
-        p->checkKeys({"type", "psi", "xi", "minRelative"});
-        const std::string type = p->getWord("type", {"absolute", "vanGenuchtenMualem"});
-        if (type == "vanGenuchtenMualem") {
-            u.permeability.type = PhasePermeability::Type::vanGenuchtenMualem;
-            u.permeability.psi = p->getInRange("psi", 1.0001, 20);
-            u.permeability.xi = p->getInRange("xi", -5, 5);
-            if (p->found("minRelative")) u.permeability.minRelative = p->getInRange("minRelative", 1e-15, 0.1);
-        }
-    } else if (d.found("permeability")) {
-        d.fail("permeability", "expected a sub-dictionary { type absolute|vanGenuchtenMualem; psi 2.68; xi 0.5; }");
-    }
-    if (const Dictionary* s = d.subDictPtr("suction")) {
-        s->checkKeys({"type", "C", "D10"});
-        const std::string type = s->getWord("type", {"none", "Hazen"});
-        if (type == "Hazen") {
-            u.suction.type = Suction::Type::Hazen;
-            u.suction.C = s->getPositive("C");
-            u.suction.D10 = s->getPositive("D10");
-        }
-    } else if (d.found("suction")) {
-        d.fail("suction", "expected a sub-dictionary { type none|Hazen; C 1.5e-5; D10 3.84e-5; }");
-    }
+    u.permeability = readLaw<PermeabilityLaw>(d, "permeability", "absolute");
+    u.suction = readLaw<SuctionLaw>(d, "suction", "none");
     if (d.found("liquidDensity")) {
         u.summationDensity = d.getWord("liquidDensity", {"continuity", "summation"}) == "summation";
         if (u.summationDensity && !d.found("waterContent"))
@@ -74,8 +57,8 @@ UnsaturatedSoil UnsaturatedSoil::read(const Dictionary& d) {
 
 std::string UnsaturatedSoil::summary() const {
     std::ostringstream o;
-    o << "permeability " << (permeability.type == PhasePermeability::Type::absolute ? "absolute" : "van Genuchten-Mualem (psi " + std::to_string(permeability.psi) + ", xi " + std::to_string(permeability.xi) + ")")
-      << ", suction " << (suction.type == Suction::Type::none ? "none" : "Hazen (C " + std::to_string(suction.C) + " m^2, D10 " + std::to_string(suction.D10) + " m)");
+    o << "permeability " << (permeability ? permeability->describe() : "absolute")
+      << ", suction " << (suction ? suction->describe() : "none");
     if (active()) o << ", partly saturated soil (EOS from the water content" << (summationDensity ? ", bulk density by summation" : "") << "), Theta = (theta - " << retention.thetaR << ")/(" << retention.thetaS << " - " << retention.thetaR << ")";
     return o.str();
 }

@@ -1,9 +1,12 @@
 #pragma once
-// Partly saturated soil (MODEL.md §5-§6): the normalised water content, the
-// phase (relative) permeability of modification 3 and the suction of
-// modification 4. Pure laws; the pair loops that use them are in SoilLoops.hpp.
+// Partly saturated soil (MODEL.md §5-§6): the normalised water content, and
+// the laws of phase (relative) permeability (modification 3) and suction
+// (modification 4), selected by name (PermeabilityLaw.hpp, SuctionLaw.hpp).
 #include "sph/core/Types.hpp"
+#include "sph/soil/PermeabilityLaw.hpp"
+#include "sph/soil/SuctionLaw.hpp"
 
+#include <memory>
 #include <string>
 
 namespace sph {
@@ -17,32 +20,11 @@ struct WaterRetention {
     Real normalised(Real theta) const;
 };
 
-// absolute: k = k_s. vanGenuchtenMualem: k = k_s Theta^xi [1 - (1 - Theta^(1/m))^m]^2,
-// m = 1 - 1/psi. k_r is floored at minRelative only to keep the drag rate
-// finite: the drag is integrated exactly, so any rate is stable.
-struct PhasePermeability {
-    enum class Type { absolute, vanGenuchtenMualem };
-    Type type = Type::absolute;
-    Real psi = 2.68;  // van Genuchten n
-    Real xi = 0.5;    // Mualem pore connectivity l
-    Real minRelative = 1e-9;
-    Real relative(Real Theta) const;  // k/k_s
-};
-
-// none, or Hazen: S = rho_L g h_c (1 - Theta), h_c = (C/D10)(1 - n)/n.
-struct Suction {
-    enum class Type { none, Hazen };
-    Type type = Type::none;
-    Real C = 1.5e-5;    // m^2
-    Real D10 = 3.84e-5; // m
-    Real capillaryHeight(Real n) const;  // h_c [m]; 0 in free liquid (n = 1)
-    Real suction(Real rhoL, Real g, Real n, Real Theta) const { return rhoL * g * capillaryHeight(n) * (1 - Theta); }
-};
-
 struct UnsaturatedSoil {
     WaterRetention retention;
-    PhasePermeability permeability;
-    Suction suction;
+    // Never null after read(): absolute and none unless the case names a law.
+    std::shared_ptr<const PermeabilityLaw> permeability;
+    std::shared_ptr<const SuctionLaw> suction;
     // Partly saturated soil is modelled (water content per particle, the EOS in
     // the soil from it) when the case gives waterContent { thetaR; thetaS; }:
     // required by phase permeability and suction, and also allowed without them
@@ -53,7 +35,9 @@ struct UnsaturatedSoil {
     // (saturated seepage, e.g. the falling-head test); continuity (default) keeps
     // the continuity density for the volumes (wetting fronts in dry soil).
     bool summationDensity = false;
-    bool modelsOn() const { return permeability.type != PhasePermeability::Type::absolute || suction.type != Suction::Type::none; }
+    bool reducesFlow() const { return permeability && permeability->reducesFlow(); }
+    bool suctionActs() const { return suction && suction->acts(); }
+    bool modelsOn() const { return reducesFlow() || suctionActs(); }
 
     // Reads 'permeability', 'suction' and 'waterContent' of constant/soilProperties.
     static UnsaturatedSoil read(const Dictionary& soilProperties);

@@ -1,5 +1,6 @@
 #include "sph/solver/LiquidSolver.hpp"
 
+#include "sph/app/Libraries.hpp"
 #include "sph/dictionary/Dictionary.hpp"
 #include "sph/dictionary/InputError.hpp"
 #include "sph/kernels/KernelList.hpp"
@@ -37,6 +38,7 @@ std::unique_ptr<StepModel<D>> makeLiquidModel(const std::string& caseDir, Real d
 
 int runLiquidSolver(const std::string& application, const AppArguments& args) {
     const Dictionary controlDict = Dictionary::fromFile(args.caseDir + "/system/controlDict");
+    loadLibraries(controlDict, args.caseDir);  // first: the case may name their types
     const TimeControl tc = TimeControl::read(controlDict);
     std::string start;
     const int dim = caseDimension(args.caseDir, tc, start);

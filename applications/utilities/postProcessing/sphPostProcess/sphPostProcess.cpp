@@ -1,6 +1,7 @@
 // sphPostProcess: runs the function objects of system/controlDict on saved
 // time folders, as if each were a solver write (OpenFOAM's postProcess).
 #include "sph/app/Arguments.hpp"
+#include "sph/app/Libraries.hpp"
 #include "sph/dictionary/Dictionary.hpp"
 #include "sph/dictionary/InputError.hpp"
 #include "sph/functionObjects/FunctionObject.hpp"
@@ -151,6 +152,7 @@ int postProcess(const AppArguments& args, const Dictionary& controlDict) {
 
 int run(const AppArguments& args) {
     const Dictionary controlDict = Dictionary::fromFile(args.caseDir + "/system/controlDict");
+    loadLibraries(controlDict, args.caseDir);  // first: the case may name their types
     TimeControl tc = TimeControl::read(controlDict);
     tc.startFrom = TimeControl::StartFrom::firstTime;  // any saved folder tells the dimension
     std::string first;

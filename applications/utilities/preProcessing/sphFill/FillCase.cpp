@@ -1,5 +1,6 @@
 #include "FillCase.hpp"
 
+#include "sph/app/Libraries.hpp"
 #include "sph/dictionary/Dictionary.hpp"
 #include "sph/geometry/RegionFiller.hpp"
 #include "sph/io/ParticleFile.hpp"
@@ -108,7 +109,9 @@ int fillCase(const FillCaseOptions& opt) {
         throw InputError("case '" + opt.caseDir + "' holds results (time folders" + later +
                          "); remove them first (sphListTimes -case " + opt.caseDir +
                          " -rm) or pass -overwrite to refill 0/ anyway");
-    const FillSpec spec = readFillSpec(Dictionary::fromFile(dict.string()), readSmoothingLength(opt.caseDir));
+    const Dictionary fillDict = Dictionary::fromFile(dict.string());
+    loadLibraries(fillDict, opt.caseDir);  // first: the regions may name their shapes
+    const FillSpec spec = readFillSpec(fillDict, readSmoothingLength(opt.caseDir));
     const int rc = spec.dimension == 2 ? fillCaseD<2>(opt, spec, dict.string()) : fillCaseD<3>(opt, spec, dict.string());
     if (!later.empty())
         std::cout << "Warning: the case still holds results (" << later.substr(1)

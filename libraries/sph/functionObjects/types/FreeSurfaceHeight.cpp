@@ -1,5 +1,6 @@
 #include "sph/functionObjects/types/FreeSurfaceHeight.hpp"
 
+#include "sph/functionObjects/FunctionObjectFactory.hpp"
 #include "sph/functionObjects/types/DatFormat.hpp"
 #include "sph/functionObjects/types/FunctionObjectInput.hpp"
 #include "sph/functionObjects/types/LiquidCells.hpp"
@@ -82,5 +83,9 @@ void FreeSurfaceHeight<D>::execute(const SampleContext<D>& ctx, double t) {
 
 template class FreeSurfaceHeight<2>;
 template class FreeSurfaceHeight<3>;
+
+namespace {
+const bool registered = addFunctionObject<FreeSurfaceHeight>(FreeSurfaceHeight<2>::typeName);
+}  // namespace
 
 }  // namespace sph::fo

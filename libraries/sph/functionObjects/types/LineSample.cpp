@@ -1,5 +1,6 @@
 #include "sph/functionObjects/types/LineSample.hpp"
 
+#include "sph/functionObjects/FunctionObjectFactory.hpp"
 #include "sph/functionObjects/types/DatFormat.hpp"
 #include "sph/functionObjects/types/FunctionObjectInput.hpp"
 
@@ -60,5 +61,9 @@ void LineSample<D>::execute(const SampleContext<D>& ctx, double t) {
 
 template class LineSample<2>;
 template class LineSample<3>;
+
+namespace {
+const bool registered = addFunctionObject<LineSample>(LineSample<2>::typeName);
+}  // namespace
 
 }  // namespace sph::fo

@@ -1,5 +1,6 @@
 #include "sph/functionObjects/types/ParticleCount.hpp"
 
+#include "sph/functionObjects/FunctionObjectFactory.hpp"
 #include "sph/functionObjects/types/DatFormat.hpp"
 #include "sph/functionObjects/types/FunctionObjectInput.hpp"
 
@@ -36,5 +37,9 @@ void ParticleCount<D>::execute(const SampleContext<D>& ctx, double t) {
 
 template class ParticleCount<2>;
 template class ParticleCount<3>;
+
+namespace {
+const bool registered = addFunctionObject<ParticleCount>(ParticleCount<2>::typeName);
+}  // namespace
 
 }  // namespace sph::fo

@@ -1,5 +1,6 @@
 #include "sph/functionObjects/types/Probes.hpp"
 
+#include "sph/functionObjects/FunctionObjectFactory.hpp"
 #include "sph/functionObjects/types/DatFormat.hpp"
 #include "sph/functionObjects/types/FunctionObjectInput.hpp"
 
@@ -56,5 +57,9 @@ void Probes<D>::execute(const SampleContext<D>& ctx, double t) {
 
 template class Probes<2>;
 template class Probes<3>;
+
+namespace {
+const bool registered = addFunctionObject<Probes>(Probes<2>::typeName);
+}  // namespace
 
 }  // namespace sph::fo

@@ -1,5 +1,6 @@
 #include "sph/functionObjects/types/SurgeFront.hpp"
 
+#include "sph/functionObjects/FunctionObjectFactory.hpp"
 #include "sph/functionObjects/types/DatFormat.hpp"
 #include "sph/functionObjects/types/FunctionObjectInput.hpp"
 #include "sph/functionObjects/types/LiquidCells.hpp"
@@ -57,5 +58,9 @@ void SurgeFront<D>::execute(const SampleContext<D>& ctx, double t) {
 
 template class SurgeFront<2>;
 template class SurgeFront<3>;
+
+namespace {
+const bool registered = addFunctionObject<SurgeFront>(SurgeFront<2>::typeName);
+}  // namespace
 
 }  // namespace sph::fo

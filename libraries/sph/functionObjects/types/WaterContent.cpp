@@ -1,5 +1,6 @@
 #include "sph/functionObjects/types/WaterContent.hpp"
 
+#include "sph/functionObjects/FunctionObjectFactory.hpp"
 #include "sph/functionObjects/types/DatFormat.hpp"
 
 namespace sph::fo {
@@ -42,5 +43,9 @@ void WaterContent<D>::execute(const SampleContext<D>& ctx, double t) {
 
 template class WaterContent<2>;
 template class WaterContent<3>;
+
+namespace {
+const bool registered = addFunctionObject<WaterContent>(WaterContent<2>::typeName);
+}  // namespace
 
 }  // namespace sph::fo

@@ -1,5 +1,6 @@
 #include "sph/functionObjects/types/WaterExtent.hpp"
 
+#include "sph/functionObjects/FunctionObjectFactory.hpp"
 #include "sph/functionObjects/types/DatFormat.hpp"
 
 #include <cmath>
@@ -39,5 +40,9 @@ void WaterExtent<D>::execute(const SampleContext<D>& ctx, double t) {
 
 template class WaterExtent<2>;
 template class WaterExtent<3>;
+
+namespace {
+const bool registered = addFunctionObject<WaterExtent>(WaterExtent<2>::typeName);
+}  // namespace
 
 }  // namespace sph::fo

@@ -1,5 +1,6 @@
 #include "sph/functionObjects/types/WaterLevel.hpp"
 
+#include "sph/functionObjects/FunctionObjectFactory.hpp"
 #include "sph/functionObjects/types/DatFormat.hpp"
 
 #include <algorithm>
@@ -43,5 +44,9 @@ void WaterLevel<D>::execute(const SampleContext<D>& ctx, double t) {
 
 template class WaterLevel<2>;
 template class WaterLevel<3>;
+
+namespace {
+const bool registered = addFunctionObject<WaterLevel>(WaterLevel<2>::typeName);
+}  // namespace
 
 }  // namespace sph::fo

@@ -1,0 +1,9 @@
+#include "sph/soil/SuctionLaw.hpp"
+
+#include "sph/dictionary/Dictionary.hpp"
+
+namespace sph {
+
+template class RunTimeSelection<SuctionLaw, const Dictionary&>;
+
+}  // namespace sph
