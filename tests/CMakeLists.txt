@@ -21,3 +21,8 @@ foreach(plugin TestPlugin DuplicatePlugin MissingSymbolPlugin)
 endforeach()
 target_compile_definitions(sphTests PRIVATE SPH_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins")
 
+# The example plugin (issue 15): built out of tree against an install of this
+# build, and its case run from the installed tutorials.
+add_test(NAME "example plugin builds against the installed toolkit and runs its case"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/examplePlugin.sh ${CMAKE_BINARY_DIR})
+set_tests_properties("example plugin builds against the installed toolkit and runs its case" PROPERTIES LABELS plugin TIMEOUT 600)
