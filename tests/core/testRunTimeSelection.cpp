@@ -54,7 +54,8 @@ TEST_CASE("a type registered from its own file is selected by name", "[core][sel
     CHECK(u.reducesFlow());
     CHECK(u.permeability->relative(0.5) == Approx(0.25));
     std::vector<Real> rate{1, 1};
-    u.permeability->divideRates({0.5, 1}, rate);
+    const std::vector<Real> Theta{0.5, 1};
+    u.permeability->divideRates(Theta.data(), rate.data(), 2);
     CHECK(rate[0] == Approx(4));
     CHECK(rate[1] == Approx(1));
     // Its own keyword check still applies.

@@ -57,10 +57,10 @@ TEST_CASE("van Genuchten-Mualem phase permeability", "[soil][unsaturated]") {
     }
     CHECK(k.relative(0) == 1e-9);
     CHECK(std::isfinite(1 / k.relative(0)));
-    // The loop the solver calls divides each rate by k_r of its own Theta.
+    // The loop the solver calls (on each thread's share) divides each rate by k_r of its own Theta.
     const std::vector<Real> Theta{0, 0.5, 1};
     std::vector<Real> rate{2, 2, 2};
-    k.divideRates(Theta, rate);
+    k.divideRates(Theta.data(), rate.data(), rate.size());
     CHECK(rate[0] == Approx(2 / 1e-9));
     CHECK(rate[1] == Approx(2 / 0.0350747).epsilon(1e-5));
     CHECK(rate[2] == Approx(2));
@@ -83,7 +83,7 @@ TEST_CASE("Hazen suction", "[soil][unsaturated]") {
     // The loop the solver calls: S(n_i, Theta_i) and the dry pull S(n_i, 0).
     const std::vector<Real> n{0.485, 0.3, 1}, Theta{0.25, 0, 0};
     std::vector<Real> S(3), dry(3);
-    s.suctions(rhoG, n, Theta, S, dry);
+    s.suctions(rhoG, n.data(), Theta.data(), S.data(), dry.data(), S.size());
     CHECK(S[0] == Approx(0.75 * rhoG * 0.414788).epsilon(1e-5));
     CHECK(dry[0] == Approx(rhoG * 0.414788).epsilon(1e-5));
     CHECK(S[1] == Approx(rhoG * 1.5e-5 / 3.84e-5 * 0.7 / 0.3));

@@ -4,14 +4,17 @@
 // own file under permeabilityLaws/ (or a plugin library), selected by
 // `permeability { type <name>; ... }` in constant/soilProperties.
 //
-// The solver calls a law once per loop (divideRates over all liquid
-// particles), never per particle: a law derives from PermeabilityLawOf<Law>,
-// whose loop inlines Law::relativeOf, so a plugin law costs what a built-in does.
+// The solver calls a law once per loop over the particles, never per particle:
+// inside its own parallel region each thread passes its share of the particles
+// to divideRates (no OpenMP in the law, and no extra parallel region, whose
+// start costs ~3 us a step: +7 % on a 150-particle case). A law derives from
+// PermeabilityLawOf<Law>, whose loop inlines Law::relativeOf, so a plugin law
+// costs what a built-in does.
 #include "sph/core/RunTimeSelection.hpp"
 #include "sph/core/Types.hpp"
 
+#include <cstddef>
 #include <string>
-#include <vector>
 
 namespace sph {
 
@@ -20,8 +23,8 @@ class Dictionary;
 class PermeabilityLaw {
 public:
     virtual ~PermeabilityLaw() = default;
-    // rate[i] /= k_r(Theta[i]) for every particle.
-    virtual void divideRates(const std::vector<Real>& Theta, std::vector<Real>& rate) const = 0;
+    // rate[i] /= k_r(Theta[i]) for i < n (one thread's share of the particles).
+    virtual void divideRates(const Real* Theta, Real* rate, std::size_t n) const = 0;
     virtual Real relative(Real Theta) const = 0;  // k_r of one Theta (checks, reports)
     // false: k_r = 1 everywhere (the solver skips the loop).
     virtual bool reducesFlow() const { return true; }
@@ -37,11 +40,9 @@ extern template class RunTimeSelection<PermeabilityLaw, const Dictionary&>;
 template <class Law>
 class PermeabilityLawOf : public PermeabilityLaw {
 public:
-    void divideRates(const std::vector<Real>& Theta, std::vector<Real>& rate) const final {
+    void divideRates(const Real* Theta, Real* rate, std::size_t n) const final {
         const Law& law = static_cast<const Law&>(*this);
-        const long N = static_cast<long>(rate.size());
-#pragma omp parallel for schedule(static)
-        for (long i = 0; i < N; ++i) rate[i] /= law.relativeOf(Theta[i]);
+        for (std::size_t i = 0; i < n; ++i) rate[i] /= law.relativeOf(Theta[i]);
     }
     Real relative(Real Theta) const final { return static_cast<const Law&>(*this).relativeOf(Theta); }
 };

@@ -8,6 +8,8 @@
 #include "sph/soil/SoilProperties.hpp"
 #include "sph/solver/StepModel.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -216,11 +218,19 @@ private:
         auto& L = p.liquid;
         soil::waterContent<D, K>(L, w_, liqList_, lp_.eos.rho0);
         const auto& u = sp_.unsaturated;
+        const bool reduce = u.reducesFlow(), pull = u.suctionActs();
+        const Real rhoG = lp_.eos.rho0 * g_.norm();
+        Real* beta = L.field("dragRate").data();
         const long N = static_cast<long>(L.size());
-#pragma omp parallel for schedule(static)
-        for (long i = 0; i < N; ++i) Theta_[i] = u.retention.normalised(w_.theta[i]);
-        if (u.reducesFlow()) u.permeability->divideRates(Theta_, L.field("dragRate"));
-        if (u.suctionActs()) u.suction->suctions(lp_.eos.rho0 * g_.norm(), w_.soilPorosity, Theta_, suction_, w_.dryPull);
+#pragma omp parallel
+        {
+            // Each thread hands the laws its own share: one call per law and thread.
+            const long T = omp_get_num_threads(), t = omp_get_thread_num();
+            const long b = N * t / T, e = N * (t + 1) / T;
+            for (long i = b; i < e; ++i) Theta_[i] = u.retention.normalised(w_.theta[i]);
+            if (reduce) u.permeability->divideRates(Theta_.data() + b, beta + b, e - b);
+            if (pull) u.suction->suctions(rhoG, w_.soilPorosity.data() + b, Theta_.data() + b, suction_.data() + b, w_.dryPull.data() + b, e - b);
+        }
         L.field("waterContent") = w_.theta;
         L.field("suction") = suction_;
     }

@@ -5,13 +5,14 @@
 // file under suctionLaws/ (or a plugin library), selected by
 // `suction { type <name>; ... }` in constant/soilProperties.
 //
-// Called once per loop (over all liquid particles), never per particle: a law
-// derives from SuctionLawOf<Law>, whose loop inlines Law::suctionOf.
+// Called once per loop over the particles (each thread passes its share, as
+// for PermeabilityLaw), never per particle: a law derives from
+// SuctionLawOf<Law>, whose loop inlines Law::suctionOf.
 #include "sph/core/RunTimeSelection.hpp"
 #include "sph/core/Types.hpp"
 
+#include <cstddef>
 #include <string>
-#include <vector>
 
 namespace sph {
 
@@ -20,10 +21,10 @@ class Dictionary;
 class SuctionLaw {
 public:
     virtual ~SuctionLaw() = default;
-    // S[i] = S(n[i], Theta[i]) and dryPull[i] = S(n[i], 0); rhoG = rho_L |g|.
-    // n is the soil's own porosity (1 in free liquid, where S must be 0).
-    virtual void suctions(Real rhoG, const std::vector<Real>& n, const std::vector<Real>& Theta, std::vector<Real>& S,
-                          std::vector<Real>& dryPull) const = 0;
+    // S[i] = S(n[i], Theta[i]) and dryPull[i] = S(n[i], 0) for i < count (one
+    // thread's share); rhoG = rho_L |g|. n is the soil's own porosity (1 in free
+    // liquid, where S must be 0).
+    virtual void suctions(Real rhoG, const Real* n, const Real* Theta, Real* S, Real* dryPull, std::size_t count) const = 0;
     virtual Real suction(Real rhoG, Real n, Real Theta) const = 0;  // one value (checks, reports)
     // false: S = 0 everywhere (the solver skips the loop and the dry-soil pull).
     virtual bool acts() const { return true; }
@@ -38,12 +39,9 @@ extern template class RunTimeSelection<SuctionLaw, const Dictionary&>;
 template <class Law>
 class SuctionLawOf : public SuctionLaw {
 public:
-    void suctions(Real rhoG, const std::vector<Real>& n, const std::vector<Real>& Theta, std::vector<Real>& S,
-                  std::vector<Real>& dryPull) const final {
+    void suctions(Real rhoG, const Real* n, const Real* Theta, Real* S, Real* dryPull, std::size_t count) const final {
         const Law& law = static_cast<const Law&>(*this);
-        const long N = static_cast<long>(S.size());
-#pragma omp parallel for schedule(static)
-        for (long i = 0; i < N; ++i) {
+        for (std::size_t i = 0; i < count; ++i) {
             S[i] = law.suctionOf(rhoG, n[i], Theta[i]);
             dryPull[i] = law.suctionOf(rhoG, n[i], 0);
         }
