@@ -23,6 +23,14 @@ find_package(VTK REQUIRED COMPONENTS IOGeometry IOLegacy CommonCore CommonDataMo
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 add_compile_options(-Wall -Wextra)
 
+# -DSOILSPH_SANITIZE=ON: everything built with AddressSanitizer and
+# UndefinedBehaviorSanitizer, any report fatal (CI runs the test suite so).
+option(SOILSPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(SOILSPH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
 # Installed layout (cmake --install build --prefix DIR): bin/, lib/ (shared
 # libraries), include/sph/, lib/cmake/soilSPH/ (find_package), etc/bashrc,
 # share/soilSPH/{tutorials,data}. Installed programs find the libraries

@@ -505,6 +505,10 @@ Dictionary Dictionary::fromFile(const std::string& path) {
     DictionaryParser parser(d);
     parser.pushInclude(path);
     parser.parseRoot(text, path, d);
+    // Not even a FoamFile header: a file emptied by accident (a failed copy, a
+    // full disk) would otherwise read as "all defaults" where every entry is optional.
+    if (d.entries_.empty())
+        throw InputError("dictionary file '" + path + "' is empty (no FoamFile header, no entries); restore it, or remove it where it is optional", path, 0);
     return d;
 }
 

@@ -242,9 +242,11 @@ FillResult<D> fillRegions(const FillSpec& spec, const FillEnvironment<D>& env) {
                 if (s.inside(q.x)) { q.alive = false; ++rep.replaced; }
             }
         }
-        if (candidates == 0)
-            throw regionError(r, "holds no lattice point at dp = " + std::to_string(dp) +
-                                     " (is the shape smaller than dp, or misplaced?)");
+        if (candidates == 0) {
+            std::ostringstream o;
+            o << "holds no lattice point at dp = " << dp << " m (is the shape smaller than dp, or misplaced?)";
+            throw regionError(r, o.str());
+        }
         if (pts.size() == first)
             throw regionError(r, "every one of its lattice points is taken by earlier regions (keep yes)");
         rep.placed = pts.size() - first;

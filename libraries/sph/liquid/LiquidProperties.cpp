@@ -3,13 +3,15 @@
 #include "sph/dictionary/Dictionary.hpp"
 
 #include <cmath>
+#include <sstream>
 
 namespace sph {
 
 LiquidProperties LiquidProperties::read(const Dictionary& d) {
     d.checkKeys({"rho0", "mu", "c0", "B", "gamma"});
     LiquidProperties lp;
-    lp.eos.rho0 = d.getPositive("rho0");
+    // Liquids and slurries lie within 500-15000 kg/m^3 (mercury 13,500): the bounds only catch a slip.
+    lp.eos.rho0 = d.getInRange("rho0", 100, 50000);
     lp.mu = d.found("mu") ? d.getInRange("mu", 0, 1e6) : 1e-3;
     lp.eos.gamma = d.found("gamma") ? d.getInRange("gamma", 1, 20) : 7;
     const bool hasC = d.found("c0"), hasB = d.found("B");
@@ -21,6 +23,13 @@ LiquidProperties LiquidProperties::read(const Dictionary& d) {
     } else {
         lp.eos.B = d.getPositive("B");
         lp.eos.c0 = std::sqrt(lp.eos.gamma * lp.eos.B / lp.eos.rho0);
+    }
+    // Weakly compressible SPH takes c0 ~ 10 |v|max (10-100 m/s); water's own is
+    // 1480 m/s. Beyond 1e4 m/s the time step would vanish: a slip.
+    if (!(lp.eos.c0 <= 1e4)) {
+        std::ostringstream o;
+        o << "gives a speed of sound c0 = " << lp.eos.c0 << " m/s; at most 1e4 m/s (the time step scales as h/c0)";
+        d.fail(hasC ? "c0" : "B", o.str());
     }
     return lp;
 }
@@ -34,6 +43,8 @@ Vec<D> readGravity(const Dictionary& d) {
     if (D == 2 && v.size() == 3 && v[2] != 0) d.fail("value", "the case is 2D: the z component must be 0");
     Vec<D> g;
     for (int k = 0; k < D; ++k) g[k] = v[k];
+    // 1000 g is beyond a geotechnical centrifuge (about 200 g): a larger value is a slip.
+    if (!g.allFinite() || g.norm() > 1e4) d.fail("value", "gravity must be finite and at most 1e4 m/s^2 in magnitude");
     return g;
 }
 

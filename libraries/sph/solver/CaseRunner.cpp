@@ -52,7 +52,18 @@ struct TimeState {
     double lost = 0;
     double outflow = 0;
     bool fromSolver = false;   // false: a pre-processor's 0/
+    std::vector<std::string> phases;  // the phase files the solver wrote (empty: not recorded)
+    int phasesLine = 0;
 };
+
+// A restart from a time folder that lost one of its phase files would run on
+// without that phase (a liquid-only run where the soil was): refuse it.
+void checkPhases(const std::string& folder, const TimeState& s) {
+    for (const auto& ph : s.phases)
+        if (!fs::exists(folder + "/" + ph))
+            throw InputError("time folder '" + folder + "' has no '" + ph + "' file, which its time file lists; restore it, "
+                             "or remove the folder (sphListTimes -rm) to restart from an earlier one", folder + "/time", s.phasesLine);
+}
 
 TimeState readTimeState(const std::string& folder, double folderTime) {
     TimeState s;
@@ -64,6 +75,10 @@ TimeState readTimeState(const std::string& folder, double folderTime) {
     s.index = d.get<long>("index");
     s.lost = d.getOrDefault<double>("lost", 0.0);
     s.outflow = d.getOrDefault<double>("outflow", 0.0);
+    if (d.found("phases")) {
+        s.phases = d.get<std::vector<std::string>>("phases");
+        s.phasesLine = d.lineOf("phases");
+    }
     s.fromSolver = true;
     return s;
 }
@@ -203,8 +218,9 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
                              " -rm) or use startFrom latestTime", caseDir + "/system/controlDict", controlDict.lineOf("startFrom"));
 
     Particles<D> p;
-    const Real dp = readTimeFolder<D>(caseDir + "/" + startName, p);
     TimeState ts = readTimeState(caseDir + "/" + startName, folderTime);
+    const Real dp = readTimeFolder<D>(caseDir + "/" + startName, p);
+    checkPhases(caseDir + "/" + startName, ts);
     if (ts.value >= tc.endTime)
         throw InputError("start time " + startName + " is not before endTime " + tc.timeName(tc.endTime), caseDir + "/system/controlDict", controlDict.lineOf("endTime"));
     auto model = factory(caseDir, dp, p, tc);
@@ -259,13 +275,18 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
         const std::string tmp = caseDir + "/." + name + ".writing";
         fs::remove_all(tmp);
         fs::create_directories(tmp);
+        std::string phases;
         for (Phase ph : allPhases)
-            if (!p[ph].empty()) writeParticleFile<D>(tmp + "/" + phaseName(ph), p[ph], dp, tc.binary);
+            if (!p[ph].empty()) {
+                writeParticleFile<D>(tmp + "/" + phaseName(ph), p[ph], dp, tc.binary);
+                phases += std::string(phases.empty() ? "" : " ") + phaseName(ph);
+            }
         {
             std::ofstream tf(tmp + "/time");
             tf << "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       dictionary;\n    object      time;\n}\n"
                << std::setprecision(17) << "value       " << t << ";\nname        \"" << name << "\";\nindex       " << index
-               << ";\ndeltaT      " << dtLast << ";\nlost        " << lostTotal << ";\noutflow     " << outflowTotal << ";\n";
+               << ";\ndeltaT      " << dtLast << ";\nlost        " << lostTotal << ";\noutflow     " << outflowTotal
+               << ";\nphases      (" << phases << ");\n";
         }
         // Rename last so a crash mid-write never leaves a half time folder.
         fs::remove_all(caseDir + "/" + name);

@@ -13,8 +13,12 @@ class Hazen final : public SuctionLawOf<Hazen> {
 public:
     explicit Hazen(const Dictionary& d) {
         d.checkKeys({"type", "C", "D10"});
+        // Hazen's C is 1e-5 to 5e-5 m^2; D10 beyond 0.1 m is a cobble. The upper
+        // bounds only catch a slip (a unit, an exponent).
         C_ = d.getPositive("C");      // m^2
+        if (C_ > 1e-3) d.fail("C", "Hazen's C (m^2, typically 1e-5 to 5e-5) must be at most 1e-3");
         D10_ = d.getPositive("D10");  // m
+        if (D10_ > 0.1) d.fail("D10", "the grain size D10 (m) must be at most 0.1");
     }
     Real suctionOf(Real rhoG, Real n, Real Theta) const {
         const Real hc = n >= 1 ? Real(0) : C_ / D10_ * (1 - n) / n;
