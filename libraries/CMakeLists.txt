@@ -24,6 +24,7 @@ add_library(sphCore SHARED
     sph/soil/UnsaturatedSoil.cpp
     sph/solver/Schemes.cpp
     sph/time/TimeControl.cpp
+    sph/time/TimeState.cpp
 )
 # Registered types: one file each, found by folder (no list to edit).
 file(GLOB SPH_REGISTERED_TYPES CONFIGURE_DEPENDS

@@ -5,6 +5,7 @@
 #include "sph/functionObjects/FunctionObject.hpp"
 #include "sph/io/ParticleFile.hpp"
 #include "sph/io/VtkWriter.hpp"
+#include "sph/time/TimeState.hpp"
 
 #include <omp.h>
 #include <sys/resource.h>
@@ -44,43 +45,6 @@ std::string findStartFolder(const std::string& caseDir, const TimeControl& tc, d
     }
     throw InputError("startTime " + tc.timeName(tc.startTime) + " has no time folder; available:" + avail,
                      caseDir + "/system/controlDict", 0);
-}
-
-struct TimeState {
-    double value = 0;
-    long index = 0;
-    double lost = 0;
-    double outflow = 0;
-    bool fromSolver = false;   // false: a pre-processor's 0/
-    std::vector<std::string> phases;  // the phase files the solver wrote (empty: not recorded)
-    int phasesLine = 0;
-};
-
-// A restart from a time folder that lost one of its phase files would run on
-// without that phase (a liquid-only run where the soil was): refuse it.
-void checkPhases(const std::string& folder, const TimeState& s) {
-    for (const auto& ph : s.phases)
-        if (!fs::exists(folder + "/" + ph))
-            throw InputError("time folder '" + folder + "' has no '" + ph + "' file, which its time file lists; restore it, "
-                             "or remove the folder (sphListTimes -rm) to restart from an earlier one", folder + "/time", s.phasesLine);
-}
-
-TimeState readTimeState(const std::string& folder, double folderTime) {
-    TimeState s;
-    s.value = folderTime;
-    const std::string f = folder + "/time";
-    if (!fs::exists(f)) return s;
-    const Dictionary d = Dictionary::fromFile(f);
-    s.value = d.get<double>("value");
-    s.index = d.get<long>("index");
-    s.lost = d.getOrDefault<double>("lost", 0.0);
-    s.outflow = d.getOrDefault<double>("outflow", 0.0);
-    if (d.found("phases")) {
-        s.phases = d.get<std::vector<std::string>>("phases");
-        s.phasesLine = d.lineOf("phases");
-    }
-    s.fromSolver = true;
-    return s;
 }
 
 std::string isoNow() {
