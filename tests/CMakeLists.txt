@@ -12,6 +12,12 @@ vtk_module_autoinit(TARGETS sphTests MODULES ${VTK_LIBRARIES})
 catch_discover_tests(sphTests PROPERTIES LABELS unit)
 target_link_libraries(sphTests PRIVATE sphGeometry)
 
+# The fuzz targets' bodies, so that their seeds and regression inputs run in
+# every build (app/testFuzzInputs.cpp); fuzz/CMakeLists.txt builds them for libFuzzer.
+file(GLOB SPH_FUZZ_TARGETS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/fuzz/targets/*.cpp)
+target_sources(sphTests PRIVATE ${SPH_FUZZ_TARGETS})
+target_compile_definitions(sphTests PRIVATE SPH_FUZZ_DIR="${PROJECT_SOURCE_DIR}/fuzz")
+
 # Plugin libraries that the loader's tests (app/testLibraries.cpp) load with dlopen.
 foreach(plugin TestPlugin DuplicatePlugin MissingSymbolPlugin)
   add_library(sph${plugin} MODULE app/plugins/${plugin}.cpp)

@@ -8,7 +8,10 @@
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 namespace sph {
@@ -18,8 +21,43 @@ struct StlShape::Impl {
     vtkNew<vtkImplicitPolyDataDistance> distance;
 };
 
+namespace {
+
+// A binary STL is an 80-byte header, a triangle count N and 50 bytes per
+// triangle. VTK's reader trusts N: a corrupt count (the fuzzer's first find,
+// 538,976,288 in a 736-byte file) made it allocate gigabytes. A file that is
+// not plain text, or does not start with "solid", is binary and must hold
+// exactly its N triangles.
+void checkStlFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::runtime_error("cannot open STL file '" + path + "'");
+    std::string head(256, '\0');
+    in.read(&head[0], static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    const auto size = std::filesystem::file_size(path);
+    const auto start = head.find_first_not_of(" \t\r\n");
+    const bool solid = start != std::string::npos && head.compare(start, 5, "solid") == 0;
+    const bool text = std::all_of(head.begin(), head.end(), [](char c) {
+        const auto u = static_cast<unsigned char>(c);
+        return u == '\t' || u == '\n' || u == '\r' || (u >= 32 && u < 127);
+    });
+    if (solid && text) return;  // ascii: its size bounds what it can hold
+    if (size < 84) throw std::runtime_error("STL file '" + path + "' is neither ascii (\"solid ...\") nor a binary STL (84 bytes at least)");
+    std::uint32_t n = 0;
+    in.clear();
+    in.seekg(80);
+    in.read(reinterpret_cast<char*>(&n), 4);
+    if (size != 84 + 50 * std::uint64_t(n))
+        throw std::runtime_error("binary STL file '" + path + "' is truncated or corrupt: its header counts " + std::to_string(n) +
+                                 " triangles (" + std::to_string(84 + 50 * std::uint64_t(n)) + " bytes), the file has " +
+                                 std::to_string(size) + " bytes");
+}
+
+}  // namespace
+
 StlShape::StlShape(const std::string& path, Real dp) : impl_(std::make_unique<Impl>()), eps_(latticeTolerance(dp)) {
     if (!std::filesystem::is_regular_file(path)) throw std::runtime_error("cannot open STL file '" + path + "'");
+    checkStlFile(path);
     vtkNew<vtkSTLReader> reader;
     reader->SetFileName(path.c_str());
     reader->Update();
