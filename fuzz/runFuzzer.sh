@@ -20,5 +20,7 @@ if [ "$target" = dictionary ]; then
     seeds+=("$tut")
 fi
 echo "fuzzing $target for $seconds s (seeds: ${seeds[*]})"
-exec "$fuzzer" "$work" "${seeds[@]}" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
+# A fixed seed (FUZZ_SEED, default 1) makes a run repeat its inputs: CI fails
+# on a finding of the code, not on a lucky draw. FUZZ_SEED=0 draws one.
+exec "$fuzzer" "$work" "${seeds[@]}" -seed="${FUZZ_SEED:-1}" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
     -max_len=65536 -print_final_stats=1 -artifact_prefix="$artifacts/$target-"

@@ -283,6 +283,14 @@ void DictionaryParser::parseEntry(Stream& ts, const Token& key, Dictionary& dict
             e.dict = std::move(e.value[0].dict);
             e.value.clear();
             e.dict->rename(key.text, childScope(dict.scope_, key.text));
+        } else {
+            // A dictionary among other tokens ("key $someDict (1 2);") is neither a
+            // value nor a sub-dictionary (found by the fuzzer: it wrote back as a
+            // sub-dictionary followed by stray tokens).
+            for (const auto& n : e.value)
+                if (n.kind == ValueNode::Kind::Dict)
+                    throw InputError("keyword '" + key.text + "': a macro that names a dictionary must be the whole value "
+                                     "(\"" + key.text + " $name;\"), not one of several tokens", key.file, n.line);
         }
     }
     // An included file's own header must not replace the includer's.
