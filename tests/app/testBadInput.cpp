@@ -34,7 +34,7 @@ const std::vector<std::pair<std::string, std::string>> baseFiles = {
                             "        hydraulicConductivity 1e-4;\n    }\n"
                             "    water\n    {\n        shape box;\n        min (0 0.02);\n        max (0.02 0.03);\n"
                             "        phase liquid;\n        mode fill;\n        hydrostatic yes;\n    }\n}\n"},
-    {"constant/liquidProperties", header("liquidProperties") + "rho0 1000;\nmu 1e-3;\nc0 10;\n"},
+    {"constant/liquidProperties", header("liquidProperties") + "rho0 1000;\nmu 1e-3;\nc0 10;\nequationOfState\n{\n    type tait;\n    gamma 7;\n}\n"},
     {"constant/g", header("g") + "value (0 -9.81);\n"},
     {"constant/domain", header("domain") + "min (0 -0.006);\nmax (0.02 0.06);\nperiodic (x);\n"},
     {"constant/soilProperties", header("soilProperties") +
@@ -89,6 +89,8 @@ std::vector<Row> rows() {
     values(lp, "rho0", 1, bad);
     values(lp, "mu", 1, badButZero);
     values(lp, "c0", 1, bad);
+    values(lp, "gamma", 1, bad);
+    values(lp, "type", 1, {"noSuchModel"});  // equationOfState
     values(g, "value", 1, {"(0 nan)", "(0 -1e300)", "(0 abc)", "abc", "(0)"});
     values(dm, "max", 1, {"(0.02 nan)", "(0.02 abc)", "(0.02)", "(0.02 -1)"});
     values(sp, "thetaR", 1, {"-1", "nan", "1e300", "abc"});
@@ -113,7 +115,7 @@ std::vector<Row> rows() {
     values(sp, "type", 2, {"noSuchModel"});  // suction
     // Syntax: a missing ';' and an unknown keyword in every dictionary.
     for (const auto& [file, key] : std::vector<std::pair<std::string, std::string>>{
-             {cd, "endTime"}, {sc, "kernel"}, {fd, "dp"}, {fd, "porosity"}, {lp, "rho0"}, {g, "value"}, {dm, "min"},
+             {cd, "endTime"}, {sc, "kernel"}, {fd, "dp"}, {fd, "porosity"}, {lp, "rho0"}, {lp, "gamma"}, {g, "value"}, {dm, "min"},
              {sp, "model"}, {sp, "psi"}}) {
         t.push_back({file, key, 1, Kind::dropSemicolon, ""});
         t.push_back({file, key, 1, Kind::unknownKeyword, ""});

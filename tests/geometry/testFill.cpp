@@ -33,7 +33,7 @@ sph::FillSpec specOf(const std::string& body, Real smoothingLength = 1.3) {
     return sph::readFillSpec(sph::Dictionary::fromString(header + body, "fillDict"), smoothingLength);
 }
 
-sph::TaitEOS water() { return sph::testsupport::fillWater(); }
+std::shared_ptr<const sph::EquationOfState> water() { return sph::testsupport::fillWater(); }
 
 template <int D>
 sph::FillEnvironment<D> envOf(const std::string& caseDir = ".") {
@@ -157,9 +157,9 @@ TEST_CASE("fill: hydrostatic pressure and density", "[geometry]") {
     const auto bottom = std::min_element(L.x.begin(), L.x.end(), [](auto& a, auto& b) { return a[1] < b[1]; }) - L.x.begin();
     const Real expected = 1000 * 9.81 * (H - dp / 2);
     CHECK(std::abs(L.p[bottom] - expected) <= 1e-9 * expected);
-    const sph::TaitEOS e = water();
+    const auto e = water();
     for (std::size_t k = 0; k < L.size(); ++k) {
-        CHECK(e.pressure(L.rho[k]) == Approx(L.p[k]).epsilon(1e-9).margin(1e-6));
+        CHECK(e->pressure(L.rho[k]) == Approx(L.p[k]).epsilon(1e-9).margin(1e-6));
         CHECK(L.m[k] == Approx(L.rho[k] * dp * dp).epsilon(1e-12));
     }
     // Top particles sit dp/2 below the surface.

@@ -17,7 +17,7 @@ namespace {
 
 constexpr Real rho0 = 1000, dp = 0.005;  // rho0 as fillWater()'s
 
-sph::TaitEOS eos() { return sph::testsupport::fillWater(); }
+std::shared_ptr<const sph::EquationOfState> eos() { return sph::testsupport::fillWater(); }
 
 template <int D>
 sph::FillResult<D> fill(const std::string& body) {
@@ -65,7 +65,7 @@ bool inBox(const sph::Vec<D>& x, Real w, Real h) {
 // each particle at bulk density n rho(p), and the free water is the lattice fill's.
 template <int D>
 void sweep(Real w) {
-    const sph::TaitEOS e = eos();
+    const auto e = eos();
     for (Real h : {16 * dp, 16.3 * dp, 15.58 * dp}) {
         Real worstTheta = 0, worstVolume = 0, worstDensity = 0;
         std::size_t freeMismatch = 0;
@@ -85,8 +85,8 @@ void sweep(Real w) {
             std::size_t freeCount = 0;
             for (std::size_t k = 0; k < L.size(); ++k) {
                 if (inBox<D>(L.x[k], w, h)) {
-                    volume += L.m[k] / e.density(L.p[k]);
-                    worstDensity = std::max(worstDensity, std::abs(L.rho[k] / (n * e.density(L.p[k])) - 1));
+                    volume += L.m[k] / e->density(L.p[k]);
+                    worstDensity = std::max(worstDensity, std::abs(L.rho[k] / (n * e->density(L.p[k])) - 1));
                 } else {
                     ++freeCount;
                 }

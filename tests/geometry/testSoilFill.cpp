@@ -28,7 +28,7 @@ constexpr Real rho0 = 1000, gAcc = 9.81, mu = 1e-3;  // fillEnvironment()'s wate
 template <int D>
 sph::FillEnvironment<D> envOf(bool withMu = true) { return sph::testsupport::fillEnvironment<D>(withMu); }
 
-sph::TaitEOS eos() { return sph::testsupport::fillWater(); }
+std::shared_ptr<const sph::EquationOfState> eos() { return sph::testsupport::fillWater(); }
 
 template <int D>
 sph::FillResult<D> fill(const std::string& body, const sph::FillEnvironment<D>& env = envOf<D>()) {
@@ -100,7 +100,8 @@ TEST_CASE("soil fill: liquid shares the soil's points at bulk density n rho, in 
                              "soilDensity 2560; hydraulicConductivity 1e-4; }";
     const auto before = fill<2>("dimension 2; dp 0.1; regions { " + soil + " " + water + " }");
     const auto after = fill<2>("dimension 2; dp 0.1; regions { " + water + " " + soil + " }");
-    const sph::TaitEOS eos = *envOf<2>().eos;
+    const auto eosPtr = envOf<2>().eos;
+    const sph::EquationOfState& eos = *eosPtr;
     for (const auto* r : {&before, &after}) {
         const auto& L = r->particles.liquid;
         REQUIRE(L.size() == 200);
@@ -150,7 +151,7 @@ TEST_CASE("soil fill: poreWater spread puts free-water-sized particles in the po
             continue;
         }
         ++pores;
-        CHECK(L1.rho[k] / eos().density(L1.p[k]) == Approx(n).epsilon(1e-12));
+        CHECK(L1.rho[k] / eos()->density(L1.p[k]) == Approx(n).epsilon(1e-12));
         CHECK(L1.m[k] == Approx(L1.rho[k] * 4 * dp * dp).epsilon(1e-12));  // its cell of the stretched lattice, dp^2/n
     }
     CHECK(pores == 50);

@@ -22,7 +22,10 @@ constexpr Real W = nx * dp, H = ny * dp;
 }  // namespace
 
 TEST_CASE("hydrostatic tank: p = rho0 g z and no leaks", "[physics]") {
-    TempDir c("hydrostatic");
+    // Each built-in equation of state, started from its own hydrostatic density.
+    const std::string eos = GENERATE(as<std::string>{}, "tait", "linear");
+    INFO("equationOfState " << eos);
+    TempDir c("hydrostatic_" + eos);
     ControlDict cd;
     cd.endTime = 1.0;
     cd.writeInterval = 0.5;
@@ -32,13 +35,13 @@ TEST_CASE("hydrostatic tank: p = rho0 g z and no leaks", "[physics]") {
             header("sphSchemes") +
                 "kernel WendlandC2;\nsmoothingLength 1.5;\ndensityMethod continuity;\n"
                 "densityDiffusion { type Fourtakas; delta 0.1; }\nviscosity { type laminarArtificial; alpha 0.02; }\n");
-    c.write("constant/liquidProperties", liquidProperties(rho0, 1e-3, c0));
+    c.write("constant/liquidProperties", liquidProperties(rho0, 1e-3, c0) + "equationOfState { type " + eos + "; }\n");
     c.write("constant/g", gravity(0, -gAcc));
     ParticleSet<2> liquid(Phase::liquid), wall(Phase::wall);
     Label id = 0;
-    addLiquidBlock(liquid, id, nx, ny, 0, 0, dp, [](const Vec<2>& x, Real& rho, Real& p) {
+    addLiquidBlock(liquid, id, nx, ny, 0, 0, dp, [&eos](const Vec<2>& x, Real& rho, Real& p) {
         p = rho0 * gAcc * (H - x.y());
-        rho = hydrostaticDensity(rho0, c0, p);
+        rho = eos == "tait" ? hydrostaticDensity(rho0, c0, p) : rho0 + p / (c0 * c0);
     });
     addTankWalls(wall, id, nx, ny + 4, 3, dp, rho0);
     writeParticles(c, "0", liquid, wall, dp);

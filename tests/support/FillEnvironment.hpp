@@ -1,17 +1,13 @@
 #pragma once
 // The water and gravity the fill tests give sphFill: rho0 1000 kg/m^3,
 // c0 20 m/s (Tait, gamma 7), g = 9.81 m/s^2 along -y, mu 1e-3 Pa s.
+#include "sph/dictionary/Dictionary.hpp"
 #include "sph/geometry/RegionFiller.hpp"
 
 namespace sph::testsupport {
 
-inline TaitEOS fillWater() {
-    TaitEOS e;
-    e.rho0 = 1000;
-    e.gamma = 7;
-    e.c0 = 20;
-    e.B = e.rho0 * e.c0 * e.c0 / e.gamma;
-    return e;
+inline std::shared_ptr<const EquationOfState> fillWater() {
+    return EquationOfStateSelection::make("tait", Dictionary::fromString("type tait; gamma 7;"), 1000, 20);
 }
 
 template <int D>

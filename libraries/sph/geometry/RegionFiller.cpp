@@ -36,7 +36,7 @@ std::size_t& slot(PointSlots& s, Phase ph) { return s[static_cast<int>(ph)]; }
 // and the bulk density n rho(p).
 template <int D>
 struct PoreState {
-    const TaitEOS* eos = nullptr;
+    const EquationOfState* eos = nullptr;
     Vec<D> up = Vec<D>::Zero();  // -g/|g|, zero when the region is not hydrostatic
     Real gradient = 0;            // rho0 |g|: the hydrostatic pressure per unit height
     Real n = 1;
@@ -117,7 +117,7 @@ void setState(const RegionSpec& r, const FillEnvironment<D>& env, Real dp, std::
         for (std::size_t k = first; k < pts.size(); ++k) pts[k].rho = r.soil.dryDensity();
         return;
     }
-    const TaitEOS& eos = *env.eos;
+    const EquationOfState& eos = *env.eos;
     if (!r.hydrostatic) {
         for (std::size_t k = first; k < pts.size(); ++k) pts[k].rho = eos.rho0;
         return;
@@ -131,7 +131,7 @@ void setState(const RegionSpec& r, const FillEnvironment<D>& env, Real dp, std::
     surface += dp / 2;
     for (std::size_t k = first; k < pts.size(); ++k) {
         pts[k].p = eos.rho0 * gmag * (surface - up.dot(pts[k].x));
-        pts[k].rho = eos.rho0 * std::pow(pts[k].p / eos.B + 1, 1 / eos.gamma);
+        pts[k].rho = eos.density(pts[k].p);
     }
 }
 
@@ -271,7 +271,7 @@ FillResult<D> fillRegions(const FillSpec& spec, const FillEnvironment<D>& env) {
     for (const auto& [regions, set] : poreSets) {
         const std::size_t before = pts.size();
         const RegionSpec& liquid = spec.regions[regions.first];
-        PoreState<D> state{&*env.eos, Vec<D>::Zero(), 0, spec.regions[regions.second].soil.porosity};
+        PoreState<D> state{env.eos.get(), Vec<D>::Zero(), 0, spec.regions[regions.second].soil.porosity};
         if (liquid.hydrostatic) {
             state.up = -*env.g / env.g->norm();
             state.gradient = env.eos->rho0 * env.g->norm();

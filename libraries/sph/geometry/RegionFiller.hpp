@@ -9,9 +9,10 @@
 // value) and the free water's pressure, whatever the order of the regions.
 #include "sph/geometry/FillSpec.hpp"
 #include "sph/geometry/SoilSpec.hpp"
-#include "sph/liquid/TaitEOS.hpp"
+#include "sph/liquid/EquationOfState.hpp"
 #include "sph/particles/ParticleSet.hpp"
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,7 +22,7 @@ namespace sph {
 template <int D>
 struct FillEnvironment {
     std::string caseDir = ".";    // STL file names are relative to it
-    std::optional<TaitEOS> eos;   // constant/liquidProperties: needed by liquid and wall regions
+    std::shared_ptr<const EquationOfState> eos;  // constant/liquidProperties: needed by liquid and wall regions
     std::optional<Real> mu;       // constant/liquidProperties: needed by a soil given by intrinsicPermeability
     std::optional<Vec<D>> g;      // constant/g: needed by hydrostatic regions and by intrinsicPermeability
 };

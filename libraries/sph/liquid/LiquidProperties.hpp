@@ -1,7 +1,8 @@
 #pragma once
 // constant/liquidProperties and constant/g.
-#include "sph/liquid/TaitEOS.hpp"
+#include "sph/liquid/EquationOfState.hpp"
 
+#include <memory>
 #include <string>
 
 namespace sph {
@@ -9,11 +10,13 @@ namespace sph {
 class Dictionary;
 
 struct LiquidProperties {
-    TaitEOS eos;
+    Real rho0 = 1000;          // rest density [kg/m^3]
+    Real c0 = 10;              // speed of sound [m/s]
     Real mu = 1e-3;            // dynamic viscosity [Pa s]
-    Real nu() const { return mu / eos.rho0; }
+    std::shared_ptr<const EquationOfState> eos;  // equationOfState { type ...; } (default tait)
+    Real nu() const { return mu / rho0; }
 
-    // Gives c0 or B (not both), MODEL.md §3.
+    // c0, or Tait's B (not both), MODEL.md §3.
     static LiquidProperties read(const Dictionary& d);
 };
 

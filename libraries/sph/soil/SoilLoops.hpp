@@ -6,7 +6,8 @@
 // Notation: rho is the liquid's bulk density (mass per mixture volume), nEff the
 // porosity seen by modification 1 (the porosity field, or 1 for "previous"),
 // rho/nEff the intrinsic density that enters the EOS.
-#include "sph/liquid/TaitEOS.hpp"
+#include "sph/core/ThreadShares.hpp"
+#include "sph/liquid/EquationOfState.hpp"
 #include "sph/neighbours/CellList.hpp"
 #include "sph/neighbours/CrossList.hpp"
 #include "sph/neighbours/VerletList.hpp"
@@ -174,32 +175,31 @@ void soilContinuity(ParticleSet<D>& liq, const LiquidWork<D>& w, const VerletLis
 // intrinsic one, so that it stands in for liquid in the pores next to it.
 template <int D, class K>
 void soilWallState(ParticleSet<D>& wall, const std::vector<Real>& wallNEff, const ParticleSet<D>& liq,
-                   const LiquidWork<D>& w, const CellList<D>& liqCells, Real hMax, Real hWall, const TaitEOS& eos,
-                   const Vec<D>& g) {
-    const long N = static_cast<long>(wall.size());
-#pragma omp parallel for schedule(static)
-    for (long k = 0; k < N; ++k) {
-        Real sumW = 0, sumP = 0;
-        Vec<D> sumRhoR = Vec<D>::Zero(), sumV = Vec<D>::Zero();
-        liqCells.forNeighbours(wall.x[k], liq.x, K::supportFactor * Real(0.5) * (hWall + hMax), [&](std::uint32_t f, const Vec<D>& xwf, Real r2) {
-            const Real h = Real(0.5) * (hWall + w.h[f]);
-            if (r2 >= K::supportFactor * K::supportFactor * h * h) return;
-            const Real W = K::W(std::sqrt(r2), h);
-            sumW += W;
-            sumP += liq.p[f] * W;
-            sumRhoR += (liq.rho[f] / w.nEff[f] * W) * xwf;
-            sumV += W * liq.v[f];
-        });
-        if (sumW > 0) {
-            wall.p[k] = (sumP + (g - wall.a[k]).dot(sumRhoR)) / sumW;
-            wall.rho[k] = wallNEff[k] * eos.density(wall.p[k]);
-            wall.vb[k] = 2 * wall.v[k] - sumV / sumW;
-        } else {
-            wall.p[k] = 0;
-            wall.rho[k] = wallNEff[k] * eos.rho0;
-            wall.vb[k] = wall.v[k];
+                   const LiquidWork<D>& w, const CellList<D>& liqCells, Real hMax, Real hWall,
+                   const EquationOfState& eos, const Vec<D>& g) {
+    forThreadShares(static_cast<long>(wall.size()), [&](long b, long e) {
+        for (long k = b; k < e; ++k) {
+            Real sumW = 0, sumP = 0;
+            Vec<D> sumRhoR = Vec<D>::Zero(), sumV = Vec<D>::Zero();
+            liqCells.forNeighbours(wall.x[k], liq.x, K::supportFactor * Real(0.5) * (hWall + hMax), [&](std::uint32_t f, const Vec<D>& xwf, Real r2) {
+                const Real h = Real(0.5) * (hWall + w.h[f]);
+                if (r2 >= K::supportFactor * K::supportFactor * h * h) return;
+                const Real W = K::W(std::sqrt(r2), h);
+                sumW += W;
+                sumP += liq.p[f] * W;
+                sumRhoR += (liq.rho[f] / w.nEff[f] * W) * xwf;
+                sumV += W * liq.v[f];
+            });
+            if (sumW > 0) {
+                wall.p[k] = (sumP + (g - wall.a[k]).dot(sumRhoR)) / sumW;
+                wall.vb[k] = 2 * wall.v[k] - sumV / sumW;
+            } else {
+                wall.p[k] = 0;  // rho0
+                wall.vb[k] = wall.v[k];
+            }
         }
-    }
+        eos.densities(wall.p.data() + b, wallNEff.data() + b, wall.rho.data() + b, std::size_t(e - b));
+    });
 }
 
 template <int D>

@@ -32,8 +32,8 @@ public:
         liqList_.setGrid(box_, cell, s.neighbourSkin * K::supportFactor * h0_);
         wallCells_.setGrid(box_, cell);
         solidCells_.setGrid(box_, cell);
-        dens_ = {s.delta, lp.eos.c0, lp.eos.rho0, g};
-        mom_ = {lp.mu, s.alpha, lp.eos.c0, g};
+        dens_ = {s.delta, lp.c0, lp.rho0, g};
+        mom_ = {lp.mu, s.alpha, lp.c0, g};
     }
 
     std::string describe() const override {
@@ -45,7 +45,7 @@ public:
     Real h() const override { return h0_; }
     Real kernelRadius() const override { return K::supportFactor * h0_; }
     std::function<Real(Real)> kernelValue() const override { const Real h = h0_; return [h](Real r) { return K::W(r, h); }; }
-    Real rho0() const override { return lp_.eos.rho0; }
+    Real rho0() const override { return lp_.rho0; }
     Vec<D> gravity() const override { return g_; }
     const Box<D>& domain() const override { return box_; }
     std::string statistics() const override {
@@ -75,7 +75,7 @@ public:
             // (Only with modification 1: the 'previous' model keeps the file's bulk
             // densities, whose EOS tension is what packs its liquid into the soil.)
             if (sp_.porosityCorrection)
-                for (std::size_t i = 0; i < L.size(); ++i) L.rho[i] = w_.nEff[i] * lp_.eos.density(L.p[i]);
+                lp_.eos->densities(L.p.data(), w_.nEff.data(), L.rho.data(), L.size());
             pressures(p);
             wallState(p);
             forces(p);
@@ -87,7 +87,7 @@ public:
 
     // The drag is integrated exactly: it sets no limit (issue 3); the base h is the smallest.
     StepLimit stableStep(const Particles<D>& p) const override {
-        return liquidStepLimit(p.liquid, h0_, lp_.eos.c0, maxCo_, lp_.nu(), s_.viscousFactor, s_.forceFactor);
+        return liquidStepLimit(p.liquid, h0_, lp_.c0, maxCo_, lp_.nu(), s_.viscousFactor, s_.forceFactor);
     }
     void setMaxCo(Real c) { maxCo_ = c; }
 
@@ -176,7 +176,7 @@ private:
         wallVolume_.resize(W.size());
         wallNEff_.assign(W.size(), 1);
         for (std::size_t k = 0; k < W.size(); ++k) {
-            wallVolume_[k] = W.m[k] / lp_.eos.rho0;
+            wallVolume_[k] = W.m[k] / lp_.rho0;
             if (!sp_.porosityCorrection) continue;
             Real phi = 0, cover = 0, bulk = 0;
             solidCells_.forNeighbours(W.x[k], p.solid.x, K::supportFactor * h0_, [&](std::uint32_t j, const Vec<D>&, Real r2) {
@@ -185,7 +185,7 @@ private:
                 bulk += sc_.bulkVolume[j] * Wk;
             });
             wallCells_.forNeighbours(W.x[k], W.x, K::supportFactor * h0_, [&](std::uint32_t j, const Vec<D>&, Real r2) {
-                cover += W.m[j] / lp_.eos.rho0 * K::W(std::sqrt(r2), h0_);
+                cover += W.m[j] / lp_.rho0 * K::W(std::sqrt(r2), h0_);
             });
             wallNEff_[k] = std::clamp(1 - phi / std::max({Real(0.25), 1 - cover, bulk}), sp_.minPorosity, Real(1));
         }
@@ -201,6 +201,7 @@ private:
         w_.dryPull.resize(n);
         w_.soilPorosity.resize(n);
         suction_.resize(n);  // stays 0 without a suction law
+        intrinsic_.resize(n);
         Theta_.resize(n);
     }
 
@@ -216,10 +217,10 @@ private:
     // suction law reads soilPorosity.
     void partialSaturation(Particles<D>& p) {
         auto& L = p.liquid;
-        soil::waterContent<D, K>(L, w_, liqList_, lp_.eos.rho0);
+        soil::waterContent<D, K>(L, w_, liqList_, lp_.rho0);
         const auto& u = sp_.unsaturated;
         const bool reduce = u.reducesFlow(), pull = u.suctionActs();
-        const Real rhoG = lp_.eos.rho0 * g_.norm();
+        const Real rhoG = lp_.rho0 * g_.norm();
         Real* beta = L.field("dragRate").data();
         const long N = static_cast<long>(L.size());
 #pragma omp parallel
@@ -301,7 +302,7 @@ private:
             Real pm = 0;
             atMirror(L, i, [&](std::uint32_t j) { return L.p[j]; }, pm);
             L.p[i] = -pm;
-            L.rho[i] = w_.nEff[i] * lp_.eos.rho0;
+            L.rho[i] = w_.nEff[i] * lp_.rho0;
         }
     }
 
@@ -382,8 +383,9 @@ private:
         auto& L = p.liquid;
         const long N = static_cast<long>(L.size());
         if (!unsaturated()) {
-#pragma omp parallel for schedule(static)
-            for (long i = 0; i < N; ++i) L.p[i] = lp_.eos.pressure(L.rho[i] / w_.nEff[i]);
+            forThreadShares(N, [&](long b, long e) {
+                lp_.eos->pressures(L.rho.data() + b, w_.nEff.data() + b, L.p.data() + b, std::size_t(e - b));
+            });
             outletPressures(L);
             return;
         }
@@ -399,20 +401,21 @@ private:
         //   rho0 theta in the soil, so the volumes m/rho of the pressure and
         //   continuity sums tile space (the continuity density let theta drift to
         //   0.45-0.50 at n = 0.4 in a falling-head test, and the flux with it).
-        const Real rho0 = lp_.eos.rho0, floorBelow = sp_.unsaturated.retention.thetaS;
+        const Real rho0 = lp_.rho0, floorBelow = sp_.unsaturated.retention.thetaS;
         const bool summation = sp_.unsaturated.summationDensity;
-#pragma omp parallel for schedule(static)
-        for (long i = 0; i < N; ++i) {
-            Real pe;
-            if (w_.porosity[i] < soilPorosityLimit) {
-                if (summation) L.rho[i] = rho0 * w_.theta[i];
-                pe = lp_.eos.pressure(rho0 * w_.theta[i] / w_.nEff[i]);
-                if (w_.theta[i] < floorBelow) pe = std::max(pe, Real(0));
-            } else {
-                pe = lp_.eos.pressure(L.rho[i] / w_.nEff[i]);
+        Real* rhoI = intrinsic_.data();
+        forThreadShares(N, [&](long b, long e) {
+            for (long i = b; i < e; ++i) {
+                const bool inSoil = w_.porosity[i] < soilPorosityLimit;
+                if (inSoil && summation) L.rho[i] = rho0 * w_.theta[i];
+                rhoI[i] = (inSoil ? rho0 * w_.theta[i] : L.rho[i]) / w_.nEff[i];
             }
-            L.p[i] = pe - suction_[i];
-        }
+            lp_.eos->pressures(rhoI + b, nullptr, L.p.data() + b, std::size_t(e - b));
+            for (long i = b; i < e; ++i) {
+                if (w_.porosity[i] < soilPorosityLimit && w_.theta[i] < floorBelow) L.p[i] = std::max(L.p[i], Real(0));
+                L.p[i] -= suction_[i];
+            }
+        });
         outletPressures(L);
     }
 
@@ -420,7 +423,7 @@ private:
     static constexpr Real soilPorosityLimit = 0.95;
 
     void wallState(Particles<D>& p) {
-        soil::soilWallState<D, K>(p.wall, wallNEff_, p.liquid, w_, liqCells_, hMax_, h0_, lp_.eos, g_);
+        soil::soilWallState<D, K>(p.wall, wallNEff_, p.liquid, w_, liqCells_, hMax_, h0_, *lp_.eos, g_);
     }
 
     void continuity(Particles<D>& p) {
@@ -473,6 +476,7 @@ private:
     std::vector<Real> wallVolume_, wallNEff_;
     std::vector<Real> suction_;  // S per liquid particle (partly saturated soil only)
     std::vector<Real> Theta_;    // normalised water content (partly saturated soil only)
+    std::vector<Real> intrinsic_;  // the EOS's input density (partly saturated soil only)
     std::vector<char> buffer_;   // 1: in the outflow buffer (empty without one)
     std::vector<Vec<D>> mirror_; // where a buffer particle reads its velocity
     soil::SoilDensityParams<D> dens_;

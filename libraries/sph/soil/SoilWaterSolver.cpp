@@ -59,7 +59,7 @@ std::unique_ptr<StepModel<D>> makeSoilWaterModel(const std::string& caseDir, Rea
         const auto& K = p.solid.extra.at("conductivity");
         const auto [lo, hi] = std::minmax_element(K.begin(), K.end());
         std::cout << "Soil: hydraulic conductivity K in [" << *lo << ", " << *hi << "] m/s = intrinsic permeability kappa = K mu/(rho0 g) in ["
-                  << *lo * lp.mu / (lp.eos.rho0 * g.norm()) << ", " << *hi * lp.mu / (lp.eos.rho0 * g.norm()) << "] m^2\n";
+                  << *lo * lp.mu / (lp.rho0 * g.norm()) << ", " << *hi * lp.mu / (lp.rho0 * g.norm()) << "] m^2\n";
     }
     return model;
 }

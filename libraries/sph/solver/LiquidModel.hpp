@@ -21,15 +21,15 @@ public:
         orderCells_.setGrid(box_, kernel_.radius());
         liqPairs_.setGrid(box_, kernel_.radius(), s.neighbourSkin * kernel_.radius());
         wallCells_.setGrid(box_, kernel_.radius() * (1 + s.neighbourSkin));
-        dens_ = {s.delta, kernel_.h(), lp.eos.c0, lp.eos.rho0, g};
-        mom_ = {lp.mu, s.alpha, lp.eos.c0, kernel_.h(), g};
+        dens_ = {s.delta, kernel_.h(), lp.c0, lp.rho0, g};
+        mom_ = {lp.mu, s.alpha, lp.c0, kernel_.h(), g};
     }
 
     std::string describe() const override { return s_.summary(); }
     Real h() const override { return kernel_.h(); }
     Real kernelRadius() const override { return kernel_.radius(); }
     std::function<Real(Real)> kernelValue() const override { K k = kernel_; return [k](Real r) { return k.W(r); }; }
-    Real rho0() const override { return lp_.eos.rho0; }
+    Real rho0() const override { return lp_.rho0; }
     Vec<D> gravity() const override { return g_; }
     const Box<D>& domain() const override { return box_; }
     std::string statistics() const override {
@@ -42,21 +42,21 @@ public:
     void initialise(Particles<D>& p, bool freshStart) override {
         wallCells_.build(p.wall.x);  // walls are fixed: their cells are built once
         wallVolume_.resize(p.wall.size());
-        for (std::size_t w = 0; w < p.wall.size(); ++w) wallVolume_[w] = p.wall.m[w] / lp_.eos.rho0;
+        for (std::size_t w = 0; w < p.wall.size(); ++w) wallVolume_[w] = p.wall.m[w] / lp_.rho0;
         updateLists(p, true);
         if (freshStart) {
             if (s_.density == DensityMethod::summation) summationDensity<D, K>(p.liquid, liqPairs_, p.wall, liquidWall_, kernel_);
             pressures(p);
-            adamiWallState<D, K>(p.wall, p.liquid, wallLiquid_, kernel_, lp_.eos, g_);
+            adamiWallState<D, K>(p.wall, p.liquid, wallLiquid_, kernel_, *lp_.eos, g_);
             forces(p);
         } else {
             // Wall ghost velocities are not stored; the rest of the state is.
-            adamiWallState<D, K>(p.wall, p.liquid, wallLiquid_, kernel_, lp_.eos, g_);
+            adamiWallState<D, K>(p.wall, p.liquid, wallLiquid_, kernel_, *lp_.eos, g_);
         }
     }
 
     StepLimit stableStep(const Particles<D>& p) const override {
-        return liquidStepLimit(p.liquid, kernel_.h(), lp_.eos.c0, maxCo_, lp_.nu(), s_.viscousFactor, s_.forceFactor);
+        return liquidStepLimit(p.liquid, kernel_.h(), lp_.c0, maxCo_, lp_.nu(), s_.viscousFactor, s_.forceFactor);
     }
     void setMaxCo(Real c) { maxCo_ = c; }
 
@@ -91,7 +91,7 @@ public:
         }
         {
             typename Timers::Scope t(this->timers_, "walls");
-            adamiWallState<D, K>(p.wall, L, wallLiquid_, kernel_, lp_.eos, g_);
+            adamiWallState<D, K>(p.wall, L, wallLiquid_, kernel_, *lp_.eos, g_);
         }
         {
             typename Timers::Scope t(this->timers_, "forces");
@@ -135,9 +135,9 @@ private:
 
     void pressures(Particles<D>& p) {
         auto& L = p.liquid;
-        const long N = static_cast<long>(L.size());
-#pragma omp parallel for schedule(static)
-        for (long i = 0; i < N; ++i) L.p[i] = lp_.eos.pressure(L.rho[i]);
+        forThreadShares(static_cast<long>(L.size()), [&](long b, long e) {
+            lp_.eos->pressures(L.rho.data() + b, nullptr, L.p.data() + b, std::size_t(e - b));
+        });
     }
 
     void continuityDispatch(Particles<D>& p) {

@@ -138,7 +138,7 @@ int postProcess(const AppArguments& args, const Dictionary& controlDict) {
         Particles<D> p;
         const Real dp = readTimeFolder<D>(folder, p);
         const Real h = schemes.hCoeff * dp;
-        SampleContext<D> ctx{p, h, 0, dp, lp.eos.rho0, g, {}};
+        SampleContext<D> ctx{p, h, 0, dp, lp.rho0, g, {}};
         withKernel<D>(schemes.kernel, h, [&](auto k) {
             ctx.radius = k.radius();
             ctx.W = [k](Real r) { return k.W(r); };
