@@ -27,5 +27,5 @@ install(DIRECTORY tutorials data DESTINATION ${CMAKE_INSTALL_DATADIR}/soilSPH US
         PATTERN ".*.writing" EXCLUDE
         PATTERN "build" EXCLUDE
         REGEX "/[0-9][^/]*$" EXCLUDE
-        REGEX "/(aOverDp|improved_n|previous_n|absolute_|vanGenuchtenMualem_|n[0-9])[^/]*$" EXCLUDE
+        REGEX "/(aOverDp|improved_n|previous_n|absolute_|vanGenuchtenMualem_|n[0-9]|rings[0-9])[^/]*$" EXCLUDE
         REGEX "/plugins/exampleModels/(powerLaw|absolute)$" EXCLUDE)

@@ -26,11 +26,14 @@ add_library(sphCore SHARED
     sph/solver/Schemes.cpp
     sph/time/TimeControl.cpp
     sph/time/TimeState.cpp
+    sph/walls/WallBodies.cpp
+    sph/walls/WallMotion.cpp
 )
 # Registered types: one file each, found by folder (no list to edit).
 file(GLOB SPH_REGISTERED_TYPES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/sph/functionObjects/types/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/sph/liquid/equationsOfState/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/sph/walls/wallMotions/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/sph/soil/permeabilityLaws/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/sph/soil/suctionLaws/*.cpp)
 target_sources(sphCore PRIVATE ${SPH_REGISTERED_TYPES})

@@ -4,6 +4,7 @@
 // postProcessing/<name>/<startTime>/<name>.dat (OpenFOAM layout).
 #include "sph/neighbours/CellList.hpp"
 #include "sph/particles/ParticleSet.hpp"
+#include "sph/walls/BodyLoad.hpp"
 
 #include <fstream>
 #include <functional>
@@ -25,6 +26,8 @@ struct SampleContext {
     Real rho0 = 1000;
     Vec<D> g = Vec<D>::Zero();
     std::function<Real(Real)> W;
+    // The liquid's load on each wall body (a solver's; empty in post-processing).
+    std::function<std::vector<BodyLoad<D>>()> wallLoads = {};
 };
 
 template <int D>

@@ -11,6 +11,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <cmath>
 #include <sstream>
 
@@ -55,7 +56,7 @@ public:
         return o.str();
     }
 
-    void initialise(Particles<D>& p, bool freshStart) override {
+    void initialise(Particles<D>& p, Real, bool freshStart) override {
         setupSolid(p);
         setupWalls(p);
         auto& L = p.liquid;
@@ -91,7 +92,7 @@ public:
     }
     void setMaxCo(Real c) { maxCo_ = c; }
 
-    void step(Particles<D>& p, Real dt, long index, StepReport<D>& rep) override {
+    void step(Particles<D>& p, Real, Real dt, long index, StepReport<D>& rep) override {
         auto& L = p.liquid;
         {
             typename Timers::Scope t(this->timers_, "integration");
@@ -442,6 +443,7 @@ private:
             case Viscosity::laminar: soil::soilAcceleration<D, K, F, Viscosity::laminar, Pull>(L, w_, liqList_, p.wall, wallVolume_, liqWall_, h0_, mom_); break;
             case Viscosity::artificial: soil::soilAcceleration<D, K, F, Viscosity::artificial, Pull>(L, w_, liqList_, p.wall, wallVolume_, liqWall_, h0_, mom_); break;
             case Viscosity::laminarArtificial: soil::soilAcceleration<D, K, F, Viscosity::laminarArtificial, Pull>(L, w_, liqList_, p.wall, wallVolume_, liqWall_, h0_, mom_); break;
+            case Viscosity::laminarMonaghan: throw std::logic_error("laminarMonaghan with soil: the solver refuses it");
         }
     }
     // One dispatch per loop: form and suction are template arguments of the pair loop.

@@ -32,12 +32,18 @@ std::unique_ptr<StepModel<D>> makeSoilWaterModel(const std::string& caseDir, Rea
                                      "particles (it runs the liquid model); remove the entry");
         std::cout << "No solid particles: running the liquid model (no soil terms)\n";
         withKernel<D>(s.kernel, s.hCoeff * dp, [&](auto kernel) {
-            auto m = std::make_unique<LiquidModel<D, decltype(kernel)>>(s, lp, g, box, dp);
+            auto m = std::make_unique<LiquidModel<D, decltype(kernel)>>(s, lp, g, box, dp, WallBodies<D>::read(caseDir));
             m->setMaxCo(tc.maxCo);
             model = std::move(m);
         });
         return model;
     }
+    if (s.viscosity == Viscosity::laminarMonaghan)
+        throw InputError("viscosity laminarMonaghan is a liquid scheme; the two-phase model uses laminar (Morris) or "
+                         "laminarArtificial", caseDir + "/system/sphSchemes", 0);
+    if (WallBodies<D>::read(caseDir).moving())
+        throw InputError("moving walls are not yet available with soil (the soil's wall friction comes with the mobile "
+                         "soil, issue 13); a liquid-only case runs them", caseDir + "/constant/wallMotion", 0);
     if (s.density != DensityMethod::continuity)
         throw InputError("densityMethod summation is not available with soil: the liquid's bulk density inside the soil "
                          "comes from the continuity equation; use densityMethod continuity", caseDir + "/system/sphSchemes", 0);

@@ -212,7 +212,7 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
     for (int k = 0; k < D; ++k) if (box.periodic[k]) std::cout << ", periodic " << "xyz"[k];
     std::cout << "\n\n";
 
-    model->initialise(p, !ts.fromSolver);
+    model->initialise(p, ts.value, !ts.fromSolver);
 
     fs::create_directories(caseDir + "/VTK");
     VtkSeries series(caseDir + "/VTK/" + caseName + ".vtk.series", ts.value);
@@ -226,7 +226,8 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
     Timers& timers = model->timers();
 
     auto ctx = [&]() {
-        return SampleContext<D>{p, model->h(), model->kernelRadius(), dp, model->rho0(), model->gravity(), model->kernelValue()};
+        return SampleContext<D>{p, model->h(), model->kernelRadius(), dp, model->rho0(), model->gravity(), model->kernelValue(),
+                                [&]() { return model->wallLoads(p, t); }};
     };
     auto writeVtkNow = [&]() {
         const std::string file = caseName + "_" + std::to_string(series.nextIndex()) + ".vtk";
@@ -299,9 +300,10 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
         if (t + dt >= tc.endTime - tEps) { dt = tc.endTime - t; tTarget = tc.endTime; }
 
         StepReport<D> rep;
-        model->step(p, dt, index, rep);
+        const double tNext = tTarget >= 0 ? tTarget : t + dt;
+        model->step(p, tNext, dt, index, rep);
         ++index;
-        t = tTarget >= 0 ? tTarget : t + dt;
+        t = tNext;
         dtLast = dt;
         outflowTotal += double(rep.outflow);
 

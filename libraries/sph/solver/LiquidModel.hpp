@@ -7,6 +7,7 @@
 #include "sph/solver/Schemes.hpp"
 #include "sph/solver/StepModel.hpp"
 #include "sph/walls/AdamiWall.hpp"
+#include "sph/walls/WallBodies.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -16,16 +17,20 @@ namespace sph {
 template <int D, class K>
 class LiquidModel : public StepModel<D> {
 public:
-    LiquidModel(const Schemes& s, const LiquidProperties& lp, const Vec<D>& g, const Box<D>& box, Real dp)
-        : s_(s), lp_(lp), g_(g), box_(box), dp_(dp), kernel_(s.hCoeff * dp) {
+    LiquidModel(const Schemes& s, const LiquidProperties& lp, const Vec<D>& g, const Box<D>& box, Real dp,
+                WallBodies<D> bodies = {})
+        : s_(s), lp_(lp), g_(g), box_(box), dp_(dp), kernel_(s.hCoeff * dp), bodies_(std::move(bodies)) {
         orderCells_.setGrid(box_, kernel_.radius());
         liqPairs_.setGrid(box_, kernel_.radius(), s.neighbourSkin * kernel_.radius());
         wallCells_.setGrid(box_, kernel_.radius() * (1 + s.neighbourSkin));
         dens_ = {s.delta, kernel_.h(), lp.c0, lp.rho0, g};
         mom_ = {lp.mu, s.alpha, lp.c0, kernel_.h(), g};
+        if (s.viscosity == Viscosity::laminarMonaghan) mom_.centralFactor = centralViscosityFactor<D, K>(kernel_, dp);
     }
 
-    std::string describe() const override { return s_.summary(); }
+    std::string describe() const override {
+        return s_.summary() + (bodies_.empty() ? "" : "\nWall bodies: " + bodies_.describe());
+    }
     Real h() const override { return kernel_.h(); }
     Real kernelRadius() const override { return kernel_.radius(); }
     std::function<Real(Real)> kernelValue() const override { K k = kernel_; return [k](Real r) { return k.W(r); }; }
@@ -39,8 +44,10 @@ public:
         return o.str();
     }
 
-    void initialise(Particles<D>& p, bool freshStart) override {
-        wallCells_.build(p.wall.x);  // walls are fixed: their cells are built once
+    void initialise(Particles<D>& p, Real t, bool freshStart) override {
+        bodies_.attach(p.wall, t, freshStart);
+        wallCells_.build(p.wall.x);  // fixed walls: built once; moving ones: at each list build
+        wallAtBuild_ = p.wall.x;
         wallVolume_.resize(p.wall.size());
         for (std::size_t w = 0; w < p.wall.size(); ++w) wallVolume_[w] = p.wall.m[w] / lp_.rho0;
         updateLists(p, true);
@@ -56,16 +63,20 @@ public:
     }
 
     StepLimit stableStep(const Particles<D>& p) const override {
-        return liquidStepLimit(p.liquid, kernel_.h(), lp_.c0, maxCo_, lp_.nu(), s_.viscousFactor, s_.forceFactor);
+        // laminarMonaghan diffuses compression at 3 nu (nu (lap v + 2 grad div v)): it set the stable step
+        // (a Couette cell at the Morris limit blew up at 20 and 40 rings across).
+        const Real nu = lp_.nu() * (s_.viscosity == Viscosity::laminarMonaghan ? 3 : 1);
+        return liquidStepLimit(p.liquid, kernel_.h(), lp_.c0, maxCo_, nu, s_.viscousFactor, s_.forceFactor);
     }
     void setMaxCo(Real c) { maxCo_ = c; }
 
-    void step(Particles<D>& p, Real dt, long index, StepReport<D>& rep) override {
+    void step(Particles<D>& p, Real time, Real dt, long index, StepReport<D>& rep) override {
         auto& L = p.liquid;
         {
             typename Timers::Scope t(this->timers_, "integration");
             kickDrift(L, dt, rep);
             if (rep.nonFinite) return;
+            bodies_.move(p.wall, time);  // exact: from the motion at the step's end
         }
         {
             typename Timers::Scope t(this->timers_, "neighbour search");
@@ -75,7 +86,7 @@ public:
                 orderCells_.build(L.x);  // its grid does not depend on the skin, so neither does the numbering
                 L.permute(orderCells_.order());
             }
-            updateLists(p, reorder);
+            updateLists(p, reorder || wallsLeftSkin(p.wall));
         }
         {
             typename Timers::Scope t(this->timers_, "density");
@@ -113,9 +124,25 @@ private:
     // to the wall sums, so none are selected per step.
     void updateLists(Particles<D>& p, bool force) {
         if (!liqPairs_.update(p.liquid.x, force)) return;
+        if (bodies_.moving()) {
+            wallCells_.build(p.wall.x);
+            wallAtBuild_ = p.wall.x;
+        }
         const Real r = liqPairs_.radius();
         wallLiquid_.build(p.wall.x, p.liquid.x, liqPairs_.cells(), r);
         liquidWall_.build(p.liquid.x, p.wall.x, wallCells_, r);
+    }
+
+    // The wall-liquid lists hold while the liquid and the walls have each moved
+    // less than half the skin since the build (the liquid's own list checks its half).
+    bool wallsLeftSkin(const ParticleSet<D>& W) const {
+        if (!bodies_.moving()) return false;
+        const Real half2 = Real(0.25) * liqPairs_.skin() * liqPairs_.skin();
+        const long N = static_cast<long>(W.size());
+        int left = 0;
+#pragma omp parallel for schedule(static) reduction(| : left)
+        for (long k = 0; k < N; ++k) left |= (W.x[k] - wallAtBuild_[k]).squaredNorm() > half2;
+        return left != 0;
     }
 
     void kickDrift(ParticleSet<D>& L, Real dt, StepReport<D>& rep) {
@@ -153,9 +180,23 @@ private:
             case Viscosity::laminar: liquidAcceleration<D, K, Viscosity::laminar>(p.liquid, liqPairs_, p.wall, wallVolume_, liquidWall_, kernel_, mom_, factors_); break;
             case Viscosity::artificial: liquidAcceleration<D, K, Viscosity::artificial>(p.liquid, liqPairs_, p.wall, wallVolume_, liquidWall_, kernel_, mom_, factors_); break;
             case Viscosity::laminarArtificial: liquidAcceleration<D, K, Viscosity::laminarArtificial>(p.liquid, liqPairs_, p.wall, wallVolume_, liquidWall_, kernel_, mom_, factors_); break;
+            case Viscosity::laminarMonaghan: liquidAcceleration<D, K, Viscosity::laminarMonaghan>(p.liquid, liqPairs_, p.wall, wallVolume_, liquidWall_, kernel_, mom_, factors_); break;
         }
     }
 
+public:
+    std::vector<BodyLoad<D>> wallLoads(const Particles<D>& p, Real t) const override {
+        std::vector<Vec<D>> f;
+        switch (s_.viscosity) {
+            case Viscosity::laminar: f = wallPairForces<D, K, Viscosity::laminar>(p.liquid, p.wall, wallVolume_, wallLiquid_, kernel_, mom_); break;
+            case Viscosity::artificial: f = wallPairForces<D, K, Viscosity::artificial>(p.liquid, p.wall, wallVolume_, wallLiquid_, kernel_, mom_); break;
+            case Viscosity::laminarArtificial: f = wallPairForces<D, K, Viscosity::laminarArtificial>(p.liquid, p.wall, wallVolume_, wallLiquid_, kernel_, mom_); break;
+            case Viscosity::laminarMonaghan: f = wallPairForces<D, K, Viscosity::laminarMonaghan>(p.liquid, p.wall, wallVolume_, wallLiquid_, kernel_, mom_); break;
+        }
+        return bodies_.loads(p.wall, f, t);
+    }
+
+private:
     Schemes s_;
     LiquidProperties lp_;
     Vec<D> g_;
@@ -168,6 +209,8 @@ private:
     CrossList<D> liquidWall_;  // the walls near each liquid particle
     VerletList<D> liqPairs_;  // liquid-liquid pairs, shared by the loops and kept for several steps
     std::vector<Real> wallVolume_;  // m/rho0: the lattice volume of each wall particle
+    WallBodies<D> bodies_;           // constant/wallMotion: which walls move, and how
+    std::vector<Vec<D>> wallAtBuild_;  // wall positions at the last list build (moving walls)
     DensityParams<D> dens_;
     MomentumParams<D> mom_;
     PairFactors factors_;  // per-particle m/rho and p/rho^2 for the pair loops

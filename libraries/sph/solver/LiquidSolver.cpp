@@ -27,7 +27,7 @@ std::unique_ptr<StepModel<D>> makeLiquidModel(const std::string& caseDir, Real d
     std::unique_ptr<StepModel<D>> model;
     withKernel<D>(s.kernel, s.hCoeff * dp, [&](auto kernel) {
         using K = decltype(kernel);
-        auto m = std::make_unique<LiquidModel<D, K>>(s, lp, g, box, dp);
+        auto m = std::make_unique<LiquidModel<D, K>>(s, lp, g, box, dp, WallBodies<D>::read(caseDir));
         m->setMaxCo(tc.maxCo);
         model = std::move(m);
     });

@@ -24,12 +24,14 @@ Schemes Schemes::read(const Dictionary& d, const std::vector<std::string>& kerne
     }
     if (const Dictionary* vd = d.subDictPtr("viscosity")) {
         vd->checkKeys({"type", "alpha"});
-        const auto t = vd->getWord("type", {"laminar", "artificial", "laminarArtificial"});
-        s.viscosity = t == "laminar" ? Viscosity::laminar : t == "artificial" ? Viscosity::artificial : Viscosity::laminarArtificial;
-        if (s.viscosity != Viscosity::laminar) s.alpha = vd->getInRange("alpha", 0, 10);
+        const auto t = vd->getWord("type", {"laminar", "artificial", "laminarArtificial", "laminarMonaghan"});
+        s.viscosity = t == "laminar" ? Viscosity::laminar : t == "artificial" ? Viscosity::artificial
+                    : t == "laminarMonaghan" ? Viscosity::laminarMonaghan : Viscosity::laminarArtificial;
+        const bool withAlpha = s.viscosity == Viscosity::artificial || s.viscosity == Viscosity::laminarArtificial;
+        if (withAlpha) s.alpha = vd->getInRange("alpha", 0, 10);
         else if (vd->found("alpha")) vd->fail("alpha", "is only used with type artificial or laminarArtificial");
     } else if (d.found("viscosity")) {
-        d.fail("viscosity", "expected a sub-dictionary { type laminar|artificial|laminarArtificial; alpha 0.02; }");
+        d.fail("viscosity", "expected a sub-dictionary { type laminar|artificial|laminarArtificial|laminarMonaghan; alpha 0.02; }");
     }
     s.pressureGradient = d.getWordOrDefault("pressureGradient", {"symmetric", "difference", "volume"}, "default");
     s.wallModel = d.getWordOrDefault("wallModel", {"Adami"}, "Adami");
@@ -50,11 +52,12 @@ std::string Schemes::summary() const {
     std::ostringstream o;
     const char* dm = density == DensityMethod::summation ? "summation" : "continuity";
     const char* dd = diffusion == DensityDiffusion::none ? "none" : diffusion == DensityDiffusion::Molteni ? "Molteni" : "Fourtakas";
-    const char* vi = viscosity == Viscosity::laminar ? "laminar (Morris)" : viscosity == Viscosity::artificial ? "artificial (Monaghan)" : "laminar + artificial";
+    const char* vi = viscosity == Viscosity::laminar ? "laminar (Morris)" : viscosity == Viscosity::artificial ? "artificial (Monaghan)"
+                   : viscosity == Viscosity::laminarMonaghan ? "laminar (Monaghan, central)" : "laminar + artificial";
     o << "kernel " << kernel << ", h = " << hCoeff << " dp, density " << dm;
     if (density == DensityMethod::continuity) o << " + diffusion " << dd << " (delta " << delta << ")";
     o << ", viscosity " << vi;
-    if (viscosity != Viscosity::laminar) o << " alpha " << alpha;
+    if (viscosity == Viscosity::artificial || viscosity == Viscosity::laminarArtificial) o << " alpha " << alpha;
     o << ", walls " << wallModel << ", integrator " << integrator << ", neighbour skin " << neighbourSkin;
     return o.str();
 }

@@ -12,7 +12,9 @@ class Dictionary;
 
 enum class DensityMethod { continuity, summation };
 enum class DensityDiffusion { none, Molteni, Fourtakas };
-enum class Viscosity { laminar, artificial, laminarArtificial };
+// laminarMonaghan: the central (angular-momentum-conserving) laminar form of
+// Monaghan (2005); liquid models only (MomentumLoop.hpp).
+enum class Viscosity { laminar, artificial, laminarArtificial, laminarMonaghan };
 
 struct Schemes {
     std::string kernel = "WendlandC2";

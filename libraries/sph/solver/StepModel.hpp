@@ -4,11 +4,13 @@
 #include "sph/core/Timers.hpp"
 #include "sph/neighbours/CellList.hpp"
 #include "sph/particles/ParticleSet.hpp"
+#include "sph/walls/BodyLoad.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace sph {
 
@@ -85,9 +87,13 @@ public:
     virtual std::string describe() const = 0;
     // Computes what the saved state does not hold (wall state, cells); on a fresh
     // start from the pre-processor also density/pressure/acceleration.
-    virtual void initialise(Particles<D>& p, bool freshStart) = 0;
+    // t is the start time (moving walls are placed by it).
+    virtual void initialise(Particles<D>& p, Real t, bool freshStart) = 0;
     virtual StepLimit stableStep(const Particles<D>& p) const = 0;
-    virtual void step(Particles<D>& p, Real dt, long index, StepReport<D>& report) = 0;
+    // Advances by dt to time t.
+    virtual void step(Particles<D>& p, Real t, Real dt, long index, StepReport<D>& report) = 0;
+    // The liquid's load on each wall body now (wallForces); empty when the model has none.
+    virtual std::vector<BodyLoad<D>> wallLoads(const Particles<D>&, Real) const { return {}; }
 
     virtual Real h() const = 0;
     virtual Real kernelRadius() const = 0;
