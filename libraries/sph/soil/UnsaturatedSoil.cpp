@@ -1,6 +1,7 @@
 #include "sph/soil/UnsaturatedSoil.hpp"
 
 #include "sph/dictionary/Dictionary.hpp"
+#include "sph/soil/ReadLaw.hpp"
 
 #include <algorithm>
 #include <sstream>
@@ -10,24 +11,6 @@ namespace sph {
 Real WaterRetention::normalised(Real theta) const {
     return std::clamp((theta - thetaR) / (thetaS - thetaR), Real(0), Real(1));
 }
-
-namespace {
-
-// The law a sub-dictionary `key { type <name>; ... }` names, or `fallback`
-// when the entry is absent; an unknown name lists every registered law.
-template <class Base>
-std::shared_ptr<const Base> readLaw(const Dictionary& d, const std::string& key, const std::string& fallback) {
-    using Selection = RunTimeSelection<Base, const Dictionary&>;
-    if (const Dictionary* p = d.subDictPtr(key)) return Selection::make(p->getWord("type", Selection::names()), *p);
-    if (d.found(key)) {
-        std::string names;
-        for (const auto& n : Selection::names()) names += (names.empty() ? "" : ", ") + n;
-        d.fail(key, "expected a sub-dictionary { type " + fallback + "; ... }; registered types: " + names);
-    }
-    return Selection::make(fallback, Dictionary::fromString("type " + fallback + ";", d.fileName()));
-}
-
-}  // namespace
 
 UnsaturatedSoil UnsaturatedSoil::read(const Dictionary& d) {
     UnsaturatedSoil u;
