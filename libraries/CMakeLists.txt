@@ -16,6 +16,7 @@ add_library(sphCore SHARED
     sph/liquid/LiquidProperties.cpp
     sph/solver/CaseRunner.cpp
     sph/solver/LiquidSolver.cpp
+    sph/soil/DragLaw.cpp
     sph/soil/GreenAmpt.cpp
     sph/soil/PermeabilityLaw.cpp
     sph/soil/SoilProperties.cpp
@@ -29,6 +30,7 @@ add_library(sphCore SHARED
 # Registered types: one file each, found by folder (no list to edit).
 file(GLOB SPH_REGISTERED_TYPES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/sph/functionObjects/types/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/sph/soil/dragLaws/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/sph/soil/permeabilityLaws/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/sph/soil/suctionLaws/*.cpp)
 target_sources(sphCore PRIVATE ${SPH_REGISTERED_TYPES})

@@ -14,7 +14,7 @@ using namespace sph::test;
 namespace {
 
 // A small 2D case with everything soilWaterSph reads: walls, soil, pond,
-// partly saturated soil with both laws. One entry per line, so that a row can
+// partly saturated soil with both laws, Forchheimer drag. One entry per line, so that a row can
 // find its line by keyword.
 const std::vector<std::pair<std::string, std::string>> baseFiles = {
     {"system/controlDict", header("controlDict") +
@@ -40,7 +40,8 @@ const std::vector<std::pair<std::string, std::string>> baseFiles = {
     {"constant/soilProperties", header("soilProperties") +
                                     "model improved;\nwaterContent\n{\n    thetaR 0.02;\n    thetaS 0.4;\n}\n"
                                     "permeability\n{\n    type vanGenuchtenMualem;\n    psi 2.68;\n    xi 0.5;\n}\n"
-                                    "suction\n{\n    type Hazen;\n    C 1.5e-5;\n    D10 1e-4;\n}\n"},
+                                    "suction\n{\n    type Hazen;\n    C 1.5e-5;\n    D10 1e-4;\n}\n"
+                                    "drag\n{\n    type forchheimer;\n    b 0.5;\n}\n"},
 };
 
 enum class Kind { setValue, dropSemicolon, unknownKeyword, missingFile, emptyFile, truncate, removeFile };
@@ -97,6 +98,9 @@ std::vector<Row> rows() {
     values(sp, "xi", 1, {"nan", "1e300", "abc"});
     values(sp, "C", 1, bad);
     values(sp, "D10", 1, bad);
+    values(sp, "b", 1, bad);  // drag: b = 0 is darcy, not forchheimer
+    // Forchheimer's b and Ergun's grainDiameter together (one line: the error names it).
+    values(sp, "b", 1, {"0.5; grainDiameter 1e-3"});
     // Unknown model names.
     values(cd, "startFrom", 1, {"noSuchModel"});
     values(cd, "writeControl", 1, {"noSuchModel"});
@@ -111,10 +115,11 @@ std::vector<Row> rows() {
     values(sp, "model", 1, {"noSuchModel"});
     values(sp, "type", 1, {"noSuchModel"});  // permeability
     values(sp, "type", 2, {"noSuchModel"});  // suction
+    values(sp, "type", 3, {"noSuchModel"});  // drag
     // Syntax: a missing ';' and an unknown keyword in every dictionary.
     for (const auto& [file, key] : std::vector<std::pair<std::string, std::string>>{
              {cd, "endTime"}, {sc, "kernel"}, {fd, "dp"}, {fd, "porosity"}, {lp, "rho0"}, {g, "value"}, {dm, "min"},
-             {sp, "model"}, {sp, "psi"}}) {
+             {sp, "model"}, {sp, "psi"}, {sp, "b"}}) {
         t.push_back({file, key, 1, Kind::dropSemicolon, ""});
         t.push_back({file, key, 1, Kind::unknownKeyword, ""});
     }

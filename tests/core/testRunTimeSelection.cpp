@@ -6,6 +6,7 @@
 #include "sph/dictionary/Dictionary.hpp"
 #include "sph/functionObjects/FunctionObjectFactory.hpp"
 #include "sph/geometry/Shape.hpp"
+#include "sph/soil/DragLaw.hpp"
 #include "sph/soil/PermeabilityLaw.hpp"
 #include "sph/soil/SuctionLaw.hpp"
 #include "sph/soil/UnsaturatedSoil.hpp"
@@ -44,6 +45,7 @@ TEST_CASE("each family lists its built-in types, each once", "[core][selection]"
     CHECK(listed(PermeabilityLawSelection::names(), "absolute"));
     CHECK(listed(PermeabilityLawSelection::names(), "vanGenuchtenMualem"));
     CHECK(SuctionLawSelection::names() == std::vector<std::string>{"Hazen", "none"});
+    CHECK(DragLawSelection::names() == std::vector<std::string>{"darcy", "forchheimer"});
     CHECK(runTimeSelectionDuplicates().empty());
 }
 

@@ -72,11 +72,11 @@ SoilFieldAt probe(const Vec<2>& x, Real n, Real K, bool correction, bool withFlo
     return {w.porosity[0], drag[0], w.soilPorosity[0]};
 }
 
-// system/controlDict for soilWaterSph, written once at endTime.
-void writeSoilWaterControlDict(const TempDir& c, Real endTime) {
+// system/controlDict for soilWaterSph, written once at endTime (or every writeInterval).
+void writeSoilWaterControlDict(const TempDir& c, Real endTime, Real writeInterval = 0) {
     ControlDict cd;
     cd.endTime = endTime;
-    cd.writeInterval = endTime;
+    cd.writeInterval = writeInterval > 0 ? writeInterval : endTime;
     std::string text = cd.text();
     text.replace(text.find("liquidSph"), 9, "soilWaterSph");
     c.write("system/controlDict", text);
@@ -164,6 +164,110 @@ TEST_CASE("seepage drag on one liquid particle beside one solid particle: the an
     const Real e = std::exp(-beta * endTime);
     CHECK(p.liquid.v[0][0] == Approx(v0 * e).epsilon(1e-3));
     CHECK(p.liquid.v[0][1] == Approx(-(g / beta) * (1 - e)).epsilon(1e-3));
+}
+
+namespace {
+
+// One liquid particle at rest at `fallStart`, deep in a uniform soil block
+// (the probe's: 30 x 30 particles, dp 0.01 m), falling under gravity. Alone it
+// has no pressure or viscous force: dv/dt = g - beta v. `drag` is appended to
+// constant/soilProperties.
+const Vec<2> fallStart(0.153, 0.147);
+
+void writeFallCase(const TempDir& c, Real n, Real K, const std::string& drag, Real endTime, Real writeInterval = 0) {
+    const Real dp = 0.01;
+    ParticleSet<2> liq(Phase::liquid), solid(Phase::solid);
+    Label id = 0;
+    addSoilBlock(solid, id, 30, 30, dp, n, K);
+    addParticle(liq, id++, fallStart, n * rho0, n * rho0 * dp * dp, 0);
+    fs::create_directories(c / "0");
+    writeParticleFile<2>((c / "0/liquid").string(), liq, dp, false);
+    writeParticleFile<2>((c / "0/solid").string(), solid, dp, false);
+    writeSoilWaterControlDict(c, endTime, writeInterval);
+    c.write("system/sphSchemes", header("sphSchemes") + "kernel WendlandC2;\nsmoothingLength 1.5;\nviscosity { type laminar; }\n");
+    c.write("constant/liquidProperties", liquidProperties(rho0, 1e-3, 10));
+    c.write("constant/g", gravity(0, -g));
+    c.write("constant/soilProperties", header("soilProperties") + "model improved;\nadaptiveSmoothing no;\n" + drag);
+    c.write("constant/domain", header("domain") + "min (-0.1 -0.1);\nmax (0.4 0.4);\n");
+}
+
+void runSoilWater(const TempDir& c) {
+    const std::string cmd = "env " + defaultThreads() + " '" SPH_BIN_DIR "/soilWaterSph' -case '" + c.str() + "' >> '" + (c / "log").string() + "' 2>&1";
+    const int status = std::system(cmd.c_str());
+    INFO(c.read("log"));
+    REQUIRE(WIFEXITED(status));
+    REQUIRE(WEXITSTATUS(status) == 0);
+}
+
+std::string timeName(Real t) {
+    std::ostringstream o;
+    o << t;
+    return o.str();
+}
+
+}  // namespace
+
+TEST_CASE("drag darcy, named or not, gives bit-identical results, and forchheimer changes them", "[soil][drag]") {
+    const Real n = 0.4, K = 1e-2, endTime = 0.01;
+    std::map<std::string, std::string> liquid;  // soilProperties' drag entry -> the liquid file at endTime
+    for (const std::string drag : {"", "drag { type darcy; }\n", "drag { type forchheimer; b 1e3; }\n"}) {
+        TempDir c("dragIdentity");
+        writeFallCase(c, n, K, drag, endTime);
+        runSoilWater(c);
+        liquid[drag] = c.read(timeName(endTime) + "/liquid");
+        if (drag.empty()) CHECK_THAT(c.read("log"), Catch::Matchers::Contains("seepage drag Darcy"));
+    }
+    CHECK(liquid.at("drag { type darcy; }\n") == liquid.at(""));
+    CHECK(liquid.at("drag { type forchheimer; b 1e3; }\n") != liquid.at(""));  // the entry is read and acts
+}
+
+TEST_CASE("forchheimer drag: terminal speed of a liquid particle in soil solves n (g/K) v + g b n^2 v^2 = g", "[soil][drag][physics]") {
+    // Steady fall: beta(|v|) |v| = g with beta = n (g/K) + g b n^2 |v|. n and
+    // n (g/K) are the solver's kernel sums at the final position (probe); Darcy
+    // alone would give g/(n g/K) = 0.025 m/s, 8 % (b 1e3) and 62 % (b 1e4) faster.
+    // The rate is lagged half a step, but steady: the fall converges to the root.
+    const Real n = 0.4, K = 1e-2, endTime = 0.1;  // 40 drag times
+    for (Real b : {1e3, 1e4}) {
+        INFO("b = " << b);
+        TempDir c("forchheimerFall");
+        std::ostringstream drag;
+        drag << "drag { type forchheimer; b " << b << "; }\n";
+        writeFallCase(c, n, K, drag.str(), endTime);
+        runSoilWater(c);
+        Particles<2> p;
+        readTimeFolder<2>((c / timeName(endTime)).string(), p);
+        REQUIRE(p.liquid.size() == 1);
+        const Vec<2> x = p.liquid.x[0], v = p.liquid.v[0];
+        REQUIRE((x - fallStart).norm() < 0.01);  // still deep in the block
+        const auto f = probe(x, n, K, true, false);
+        const Real ni = f.porosity, darcy = f.dragRate;  // n_i, n_i (g/K)_i
+        const Real A = g * b * ni * ni, terminal = (-darcy + std::sqrt(darcy * darcy + 4 * A * g)) / (2 * A);
+        INFO("n_i = " << ni << ", Darcy rate " << darcy << " 1/s, v = " << v.transpose() << ", root " << terminal);
+        CHECK(-v[1] == Approx(terminal).epsilon(1e-3));
+        CHECK(std::abs(v[0]) < 1e-3 * terminal);
+        CHECK(-v[1] < 0.99 * g / darcy);  // slower than Darcy
+        // The stored rate is the law's: beta |v| = g.
+        CHECK(p.liquid.field("dragRate")[0] * -v[1] == Approx(g).epsilon(1e-3));
+    }
+}
+
+TEST_CASE("forchheimer drag: a restart reproduces the uninterrupted run byte for byte", "[soil][drag][restart]") {
+    // The rate depends on the speed: the restart keeps the file's rate (that of
+    // the last half kick) instead of recomputing it from the end-of-step velocity.
+    const Real n = 0.4, K = 1e-2, endTime = 0.02, half = 0.01;
+    const std::string drag = "drag { type forchheimer; grainDiameter 5e-4; }\n";
+    TempDir straight("forchheimerStraight"), restarted("forchheimerRestart");
+    writeFallCase(straight, n, K, drag, endTime, half);
+    runSoilWater(straight);
+    writeFallCase(restarted, n, K, drag, half, half);
+    runSoilWater(restarted);
+    writeSoilWaterControlDict(restarted, endTime, half);
+    runSoilWater(restarted);
+    REQUIRE(timeFolderNames(restarted.path()) == timeFolderNames(straight.path()));
+    for (const char* f : {"liquid", "time"}) {
+        INFO(f);
+        CHECK(restarted.read(timeName(endTime) + "/" + f) == straight.read(timeName(endTime) + "/" + f));
+    }
 }
 
 namespace {

@@ -39,6 +39,9 @@ struct LiquidWork {
     std::vector<Real> theta;    // volumetric water content sum_L (m/rho0) W / wallOpen
     std::vector<Real> dryPull;  // S at Theta = 0, rho g h_c(n): the tension of the dry soil beyond a wetting front
     std::vector<Real> soilPorosity; // the soil's own n in the support (bulk-volume mean; 1 without soil): h_c reads it
+    // Nonlinear drag law only (DragLaw.hpp; empty for darcy, which then costs nothing):
+    std::vector<Real> gOverK;   // (g/K)_i of the drag rate: the law's local K = g/(g/K)_i
+    std::vector<Real> speed;    // |v_L - v_S| at the neighbourhood pass (the soil is fixed: |v_L|)
 };
 
 // Fixed-solid data computed once: true and bulk volumes and g/K per particle.
@@ -51,6 +54,8 @@ struct SolidConstants {
 // Porosity field and drag rate at the liquid particles.
 // n_i = 1 - sum_S V_s,j W(r_ij, h_s) (§4); drag per unit liquid mass = n_i (g/K)_i (v_L - v_S)
 // with (g/K)_i = sum_S V_b,j (g/K)_j W(r_ij, h_s) (§5, Bui & Nguyen 2017).
+// That is Darcy's rate; a nonlinear drag law (DragLaw.hpp) scales it afterwards,
+// from the (g/K)_i kept in w.gOverK when that array is sized.
 // With modification 1, h_s = h_i, the liquid particle's own h: the width over
 // which its water content is averaged (the pore water is spread to
 // h_i = h0 n^(-1/2)), so that theta/n, the EOS's input, is 1 in saturated soil
@@ -103,6 +108,7 @@ void porosityAndDrag(const ParticleSet<D>& liq, LiquidWork<D>& w, const Particle
         const Real n = std::clamp(1 - phi, minPorosity, Real(1));
         w.porosity[i] = n;
         w.nEff[i] = correction ? n : Real(1);
+        if (!w.gOverK.empty()) w.gOverK[i] = gk;
         dragRate[i] = n * gk;
     }
 }

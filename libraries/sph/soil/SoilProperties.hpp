@@ -1,8 +1,10 @@
 #pragma once
 // constant/soilProperties: which of the paper's modifications a case uses.
 #include "sph/core/Types.hpp"
+#include "sph/soil/DragLaw.hpp"
 #include "sph/soil/UnsaturatedSoil.hpp"
 
+#include <memory>
 #include <string>
 
 namespace sph {
@@ -20,6 +22,9 @@ struct SoilProperties {
     Real maxSmoothingRatio = 4;  // cap of h_i / (smoothingLength dp)
     Real minPorosity = 0.02;     // floor of the porosity field (guards rho/n)
     UnsaturatedSoil unsaturated; // modifications 3 and 4 (off by default)
+    // Seepage drag law, `drag { type ...; }`; never null after read(): darcy unless the case names one.
+    std::shared_ptr<const DragLaw> drag;
+    bool nonlinearDrag() const { return drag && !drag->linear(); }
 
     static SoilProperties read(const Dictionary& d);
     std::string summary() const;

@@ -59,14 +59,23 @@ public:
         setupSolid(p);
         setupWalls(p);
         auto& L = p.liquid;
-        if (!L.hasField("dragRate")) L.addField("dragRate");
+        const bool hadRate = L.hasField("dragRate");
+        if (!hadRate) L.addField("dragRate");
         if (!L.hasField("porosity")) L.addField("porosity", 1);
         if (unsaturated()) {
             if (!L.hasField("waterContent")) L.addField("waterContent");
             if (!L.hasField("suction")) L.addField("suction");
         }
         resizeWork(L.size());
+        // A restart keeps the file's drag rate when it depends on the speed: it
+        // was evaluated at the last step's half-kick velocity, which the
+        // written (end-of-step) velocity no longer gives, and the next half
+        // kick must use the same rate as the uninterrupted run (bit-exact restarts).
+        const bool keepRate = !freshStart && sp_.nonlinearDrag() && hadRate;
+        std::vector<Real> rate;
+        if (keepRate) rate = L.field("dragRate");
         neighbourhood(p, 0, false);
+        if (keepRate) L.field("dragRate") = rate;
         if (freshStart) {
             // The pre-processor's lattice porosity is sharp, the SPH field is
             // smooth over h: start the liquid at the bulk density that the field
@@ -136,6 +145,8 @@ public:
 private:
     // v <- v e^{-beta tau} + a (1 - e^{-beta tau})/beta: exact for the linear drag
     // towards the (fixed) solid's velocity, and v + a tau where there is no soil.
+    // A nonlinear law's beta is that of the neighbourhood pass (lagged): still
+    // exact for that rate, so stable at any beta dt.
     void kick(ParticleSet<D>& L, Real tau) {
         auto& beta = L.field("dragRate");
         const long N = static_cast<long>(L.size());
@@ -196,6 +207,10 @@ private:
         w_.nEff.resize(n);
         w_.porosity.resize(n);
         w_.wallOpen.resize(n);
+        if (sp_.nonlinearDrag()) {
+            w_.gOverK.resize(n);
+            w_.speed.resize(n);
+        }
         if (!unsaturated()) return;
         w_.theta.resize(n);
         w_.dryPull.resize(n);
@@ -207,8 +222,17 @@ private:
     bool unsaturated() const { return sp_.unsaturated.active(); }
     bool suctionOn() const { return sp_.unsaturated.suctionActs(); }
 
+    // A nonlinear drag law on one thread's share [b, e): the speeds inline
+    // (the soil is fixed, so |v_L - v_S| = |v_L|), then one call (DragLaw.hpp).
+    // It sees Darcy's rate n (g/K), before any division by k_r.
+    void scaleDrag(const ParticleSet<D>& L, Real* beta, long b, long e) {
+        for (long i = b; i < e; ++i) w_.speed[i] = L.v[i].norm();
+        sp_.drag->scaleRates(w_.speed.data() + b, w_.porosity.data() + b, w_.gOverK.data() + b, g_.norm(), beta + b, e - b);
+    }
+
     // Modifications 3 and 4 at the current positions: Theta from the water
-    // content, the drag rate divided by k_r(Theta), the suction S(n, Theta).
+    // content, the drag rate (scaled by a nonlinear drag law, then) divided by
+    // k_r(Theta), the suction S(n, Theta).
     // Each law is one call over all particles (PermeabilityLaw.hpp).
     // h_c is the soil's (its pores'), not the smoothed field's: at the soil
     // surface the field rises towards 1 over 2h and h_c(n) towards 0, which
@@ -218,7 +242,7 @@ private:
         auto& L = p.liquid;
         soil::waterContent<D, K>(L, w_, liqList_, lp_.eos.rho0);
         const auto& u = sp_.unsaturated;
-        const bool reduce = u.reducesFlow(), pull = u.suctionActs();
+        const bool reduce = u.reducesFlow(), pull = u.suctionActs(), nonlinear = sp_.nonlinearDrag();
         const Real rhoG = lp_.eos.rho0 * g_.norm();
         Real* beta = L.field("dragRate").data();
         const long N = static_cast<long>(L.size());
@@ -228,6 +252,7 @@ private:
             const long T = omp_get_num_threads(), t = omp_get_thread_num();
             const long b = N * t / T, e = N * (t + 1) / T;
             for (long i = b; i < e; ++i) Theta_[i] = u.retention.normalised(w_.theta[i]);
+            if (nonlinear) scaleDrag(L, beta, b, e);
             if (reduce) u.permeability->divideRates(Theta_.data() + b, beta + b, e - b);
             if (pull) u.suction->suctions(rhoG, w_.soilPorosity.data() + b, Theta_.data() + b, suction_.data() + b, w_.dryPull.data() + b, e - b);
         }
@@ -244,7 +269,17 @@ private:
         soil::porosityAndDrag<D, K>(L, w_, p.solid, liqSolid_, sc_, p.wall, wallVolume_, liqWall_, h0_,
                                     sp_.minPorosity, sp_.porosityCorrection, L.field("dragRate"));
         L.field("porosity") = w_.porosity;
-        if (unsaturated()) partialSaturation(p);
+        if (unsaturated()) {
+            partialSaturation(p);  // a nonlinear drag law shares its parallel region
+        } else if (sp_.nonlinearDrag()) {
+            Real* beta = L.field("dragRate").data();
+            const long N = static_cast<long>(L.size());
+#pragma omp parallel
+            {
+                const long T = omp_get_num_threads(), t = omp_get_thread_num();
+                scaleDrag(L, beta, N * t / T, N * (t + 1) / T);
+            }
+        }
         markOutletBuffer(L);
     }
 
