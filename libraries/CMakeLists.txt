@@ -17,6 +17,7 @@ add_library(sphCore SHARED
     sph/liquid/LiquidProperties.cpp
     sph/solver/CaseRunner.cpp
     sph/solver/LiquidSolver.cpp
+    sph/soil/DragLaw.cpp
     sph/soil/GreenAmpt.cpp
     sph/soil/PermeabilityLaw.cpp
     sph/soil/SoilProperties.cpp
@@ -34,6 +35,7 @@ file(GLOB SPH_REGISTERED_TYPES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/sph/functionObjects/types/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/sph/liquid/equationsOfState/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/sph/walls/wallMotions/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/sph/soil/dragLaws/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/sph/soil/permeabilityLaws/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/sph/soil/suctionLaws/*.cpp)
 target_sources(sphCore PRIVATE ${SPH_REGISTERED_TYPES})
