@@ -18,6 +18,7 @@ add_library(sphCore SHARED
     sph/solver/CaseRunner.cpp
     sph/solver/LiquidSolver.cpp
     sph/soil/DragLaw.cpp
+    sph/soil/ConstitutiveLaw.cpp
     sph/soil/GreenAmpt.cpp
     sph/soil/PermeabilityLaw.cpp
     sph/soil/SoilProperties.cpp
@@ -35,6 +36,7 @@ file(GLOB SPH_REGISTERED_TYPES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/sph/functionObjects/types/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/sph/liquid/equationsOfState/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/sph/walls/wallMotions/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/sph/soil/constitutiveLaws/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/sph/soil/dragLaws/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/sph/soil/permeabilityLaws/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/sph/soil/suctionLaws/*.cpp)

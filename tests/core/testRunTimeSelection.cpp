@@ -6,10 +6,13 @@
 #include "sph/dictionary/Dictionary.hpp"
 #include "sph/functionObjects/FunctionObjectFactory.hpp"
 #include "sph/geometry/Shape.hpp"
+#include "sph/liquid/EquationOfState.hpp"
+#include "sph/soil/ConstitutiveLaw.hpp"
 #include "sph/soil/DragLaw.hpp"
 #include "sph/soil/PermeabilityLaw.hpp"
 #include "sph/soil/SuctionLaw.hpp"
 #include "sph/soil/UnsaturatedSoil.hpp"
+#include "sph/walls/WallMotion.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -46,6 +49,10 @@ TEST_CASE("each family lists its built-in types, each once", "[core][selection]"
     CHECK(listed(PermeabilityLawSelection::names(), "vanGenuchtenMualem"));
     CHECK(SuctionLawSelection::names() == std::vector<std::string>{"Hazen", "none"});
     CHECK(DragLawSelection::names() == std::vector<std::string>{"darcy", "forchheimer"});
+    CHECK(EquationOfStateSelection::names() == std::vector<std::string>{"linear", "tait"});
+    CHECK(WallMotionSelection<2>::names() == std::vector<std::string>{"fixed", "multiMotion", "rotating", "translating"});
+    CHECK(WallMotionSelection<3>::names() == WallMotionSelection<2>::names());
+    CHECK(ConstitutiveLawSelection::names() == std::vector<std::string>{"DruckerPrager", "linearElastic"});
     CHECK(runTimeSelectionDuplicates().empty());
 }
 
