@@ -272,9 +272,9 @@ TEST_CASE("function object input errors name the file, line and valid choices", 
         CHECK(e.file() == "system/controlDict");
         CHECK(e.line() == 2);
         for (const auto& t : {"probes", "lineSample", "surgeFront", "freeSurfaceHeight", "particleCount",
-                              "waterContent", "waterLevel", "waterExtent", "wallForces"})
+                              "waterContent", "waterLevel", "waterExtent", "wallForces", "mixingIndex"})
             CHECK_THAT(e.what(), Contains(t));
-        CHECK(functionObjectTypes().size() == 9);
+        CHECK(functionObjectTypes().size() == 10);
     }
     SECTION("a probe location with the wrong number of components names its line") {
         const InputError e = errorOf([&] {
