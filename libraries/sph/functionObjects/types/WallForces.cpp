@@ -28,6 +28,9 @@ void WallForces<D>::execute(const SampleContext<D>& ctx, double t) {
         throw InputError("function '" + this->name_ + "' (wallForces) needs the solver's pair forces: it runs during a "
                          "solve, not in post-processing", where_, 0);
     const auto loads = ctx.wallLoads();
+    if (loads.empty() && !ctx.particles.wall.empty())
+        throw InputError("function '" + this->name_ + "' (wallForces): this solver gives no wall loads (the two-phase "
+                         "model with soil has none yet, issue 13)", where_, 0);
     if (bodies_.empty()) {
         std::ostringstream h;
         h << "# wallForces '" << this->name_ << "'" << (D == 2 ? " (2D: per metre of depth)" : "")
