@@ -251,6 +251,44 @@ TEST_CASE("fill: cylinders", "[geometry]") {
     CHECK(zmax == Approx(0.275));
 }
 
+TEST_CASE("fill: rotated boxes (a blade at any angle)", "[geometry]") {
+    // At angle 0 it is the axis-aligned box; at 90 degrees the box with its edges swapped.
+    const auto plain = fill<2>("dimension 2; dp 0.05; regions { b { shape box; min (0.2 0.4); max (0.8 0.6); phase wall; mode fill; } }");
+    const auto r0 = fill<2>("dimension 2; dp 0.05; regions { b { shape rotatedBox; centre (0.5 0.5); size (0.6 0.2); angle 0; phase wall; mode fill; } }");
+    const auto r90 = fill<2>("dimension 2; dp 0.05; regions { b { shape rotatedBox; centre (0.5 0.5); size (0.2 0.6); angle 90; phase wall; mode fill; } }");
+    REQUIRE(r0.particles.wall.size() == plain.particles.wall.size());
+    CHECK(r0.particles.wall.x == plain.particles.wall.x);
+    CHECK(r90.particles.wall.size() == plain.particles.wall.size());
+    // At 30 degrees: exactly the lattice points inside in the box's own frame, about area/dp^2 of them.
+    const auto r30 = fill<2>("dimension 2; dp 0.05; regions { b { shape rotatedBox; centre (0.5 0.5); size (0.6 0.2); angle 30; phase wall; mode fill; } }");
+    const Real c = std::cos(M_PI / 6), sn = std::sin(M_PI / 6);
+    std::size_t expected = 0;
+    for (int i = -10; i < 30; ++i)
+        for (int j = -10; j < 30; ++j) {
+            const Real x = (i + 0.5) * 0.05 - 0.5, y = (j + 0.5) * 0.05 - 0.5;
+            const Real u = c * x + sn * y, v = -sn * x + c * y;
+            if (u >= -0.3 && u < 0.3 && v >= -0.1 && v < 0.1) ++expected;
+        }
+    CHECK(r30.particles.wall.size() == expected);
+    CHECK(double(expected) == Approx(0.12 / 0.0025).epsilon(0.1));
+    // Wall layers: a band outside the turned faces, 2 dp thick.
+    const auto band = fill<2>("dimension 2; dp 0.05; wallLayers 2; regions { b { shape rotatedBox; centre (0.5 0.5); size (0.6 0.2); angle 30; phase wall; mode wallLayers; } }");
+    for (const auto& x : band.particles.wall.x) {
+        const Real u = c * (x[0] - 0.5) + sn * (x[1] - 0.5), v = -sn * (x[0] - 0.5) + c * (x[1] - 0.5);
+        CHECK((std::abs(u) >= 0.3 - 1e-9 || std::abs(v) >= 0.1 - 1e-9));
+        CHECK(std::abs(u) < 0.4 + 1e-9);
+        CHECK(std::abs(v) < 0.2 + 1e-9);
+    }
+    // 3D: turned about z, its layers are the 2D ones.
+    const auto r3 = fill<3>("dimension 3; dp 0.05; regions { b { shape rotatedBox; centre (0.5 0.5 0.15); size (0.6 0.2 0.3); "
+                            "axis (0 0 1); angle 30; phase wall; mode fill; } }");
+    CHECK(r3.particles.wall.size() == 6 * expected);
+    CHECK_THROWS_WITH(fill<2>("dimension 2; dp 0.05; regions { b { shape rotatedBox; centre (0.5 0.5); size (0.6 0); angle 3; phase wall; mode fill; } }"),
+                      Contains("every edge length must be positive"));
+    CHECK_THROWS_WITH(fill<2>("dimension 2; dp 0.05; regions { b { shape rotatedBox; centre (0.5 0.5); size (0.6 0.2); angle 3; axis (1 0 0); phase wall; mode fill; } }"),
+                      Contains("turns about z"));
+}
+
 TEST_CASE("fill: STL bodies (3D) via VTK", "[geometry]") {
     TempDir t;
     t.write("constant/geometry/cube.stl", cubeStl(0, 1));

@@ -5,6 +5,7 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOGeometry Filte
 
 add_library(sphGeometry SHARED
   BoxShape.cpp
+  RotatedBoxShape.cpp
   CylinderShape.cpp
   StlShape.cpp
   ShapeFactory.cpp
