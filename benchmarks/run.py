@@ -135,6 +135,20 @@ def main(full):
     r = best_of(noSoil, 2, "soilWaterSph")
     rows.append(dict(benchmark="same liquid without soil", dim=2, threads=2, **r))
     print(rows[-1], flush=True)
+    # The mixer's moving walls (issue 14): the stirred tank's rotating paddle
+    # against a dam break of about the same liquid particle count.
+    mixer = prepare("stirredTank", os.path.join(ROOT, "tutorials/liquidSph/stirredTank"),
+                    [("system/controlDict", "endTime", "1"), ("system/controlDict", "writeInterval", "1"),
+                     ("system/controlDict", "functions", "{}")])
+    r = best_of(mixer, 2)
+    rows.append(dict(benchmark="stirred tank 2D (rotating paddle)", dim=2, threads=2, **r))
+    print(rows[-1], flush=True)
+    same = prepare("damBreakSameCount", os.path.join(ROOT, "benchmarks/cases/damBreakReference"),
+                   [("system/fillDict", "dp", "0.018"), ("system/controlDict", "endTime", "0.1"),
+                    ("system/controlDict", "writeInterval", "0.1")])
+    r = best_of(same, 2)
+    rows.append(dict(benchmark="dam break 2D, the stirred tank's particle count", dim=2, threads=2, **r))
+    print(rows[-1], flush=True)
     if full:
         case = prepare("damBreakReferenceFull", os.path.join(ROOT, "benchmarks/cases/damBreakReference"), [])
         r = solve(case, 2)
@@ -189,6 +203,10 @@ def report(rows):
     if ws and ns:
         cost = lambda r: r["compute_s"] / r["steps"]
         lines.append(f"- Fixed soil skeleton: {100 * (cost(ws) / cost(ns) - 1):+.0f} % time per step against the same liquid without soil (target at most +30 %).")
+    mx, db = get("stirred tank 2D (rotating paddle)", 2), get("dam break 2D, the stirred tank's particle count", 2)
+    if mx and db:
+        lines.append(f"- Stirred tank (a rotating paddle, {mx['particles']:,} liquid particles): {100 * mx['particle_steps_per_s'] / db['particle_steps_per_s']:.0f} % "
+                     f"of the particle-steps/s of a dam break with {db['particles']:,} (target at least 70 %).")
     s1, s2 = get("damBreakReference 2D", 1), get("damBreakReference 2D", 2)
     if s1 and s2:
         lines.append(f"- 2 threads / 1 thread: {s2['particle_steps_per_s'] / s1['particle_steps_per_s']:.2f}x (target 1.8x).")

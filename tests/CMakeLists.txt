@@ -32,3 +32,9 @@ target_compile_definitions(sphTests PRIVATE SPH_TEST_PLUGIN_DIR="${CMAKE_CURRENT
 add_test(NAME "example plugin builds against the installed toolkit and runs its case"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/examplePlugin.sh ${CMAKE_BINARY_DIR})
 set_tests_properties("example plugin builds against the installed toolkit and runs its case" PROPERTIES LABELS plugin TIMEOUT 600)
+
+# ctest's discovery splits a test name at ';' into names that match no test
+# case, and those pass having run nothing: refuse such names.
+add_test(NAME "no test case name holds a semicolon"
+         COMMAND sh -c "! '$<TARGET_FILE:sphTests>' --list-test-names-only | grep -n ';'")
+set_tests_properties("no test case name holds a semicolon" PROPERTIES LABELS unit)

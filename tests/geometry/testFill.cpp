@@ -167,7 +167,7 @@ TEST_CASE("fill: hydrostatic pressure and density", "[geometry]") {
     CHECK(pTop == Approx(1000 * 9.81 * dp / 2).epsilon(1e-9));
 }
 
-TEST_CASE("fill: ids are unique across phases; overlaps replace unless keep", "[geometry]") {
+TEST_CASE("fill: ids are unique across phases, and overlaps replace unless keep", "[geometry]") {
     // The soil shares the water's points (mixture); the dye replaces water (same phase).
     const std::string tank = "dimension 2; dp 0.1; regions { tank { shape box; min (0 0); max (2 1); phase wall; mode wallLayers; } "
                              "water { shape box; min (0 0); max (2 0.5); phase liquid; mode fill; } "

@@ -64,7 +64,7 @@ TEST_CASE("equation of state: tait and linear follow their formulas", "[liquid]"
     CHECK(lin->pressure(990) == Approx(-400 * 10).epsilon(1e-14));
 }
 
-TEST_CASE("liquidProperties: equationOfState selects the type; Tait's shorthand stays valid", "[liquid]") {
+TEST_CASE("liquidProperties: equationOfState selects the type, and Tait's shorthand stays valid", "[liquid]") {
     const auto dflt = readLp("rho0 1000; c0 20;");
     const auto sub = readLp("rho0 1000; c0 20; equationOfState { type tait; gamma 7; }");
     const auto shorthand = readLp("rho0 1000; c0 20; gamma 7;");
