@@ -44,6 +44,8 @@ target_sources(sphCore PRIVATE ${SPH_REGISTERED_TYPES})
 target_include_directories(sphCore PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(sphCore PUBLIC sphDictionary Eigen3::Eigen OpenMP::OpenMP_CXX Boost::program_options PRIVATE ${CMAKE_DL_LIBS})
 target_compile_options(sphCore PRIVATE -Wall -Wextra)
+# Eigen and the standard headers every file of the library reads, parsed once.
+target_precompile_headers(sphCore PRIVATE <Eigen/Core> <vector> <string> <map> <memory> <functional> <sstream>)
 add_subdirectory(sph/geometry)
 
 set_target_properties(sphDictionary sphCore sphGeometry PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

@@ -6,6 +6,11 @@ file(GLOB_RECURSE SPH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 list(FILTER SPH_TEST_SOURCES EXCLUDE REGEX "/app/plugins/")
 add_executable(sphTests testMain.cpp ${SPH_TEST_SOURCES})
 target_link_libraries(sphTests PRIVATE sphCore Catch2::Catch2 ${VTK_LIBRARIES})
+# Catch2's single header and Eigen, parsed once instead of in every test file
+# (about 1.5 s of each file's compile). testMain.cpp defines Catch's main
+# before including it, so it takes the header itself.
+target_precompile_headers(sphTests PRIVATE <catch2/catch.hpp> <Eigen/Core> <vector> <string> <map>)
+set_source_files_properties(testMain.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_compile_definitions(sphTests PRIVATE SPH_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                                             SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 vtk_module_autoinit(TARGETS sphTests MODULES ${VTK_LIBRARIES})
