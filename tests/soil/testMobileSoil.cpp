@@ -224,16 +224,4 @@ TEST_CASE("mobile soil: bad input names the file, the entry and the choices", "[
         CHECK(r.exitCode != 0);
         CHECK_THAT(r.output, Contains("mobilSoil") && Contains("soilProperties"));
     }
-
-    // With water the moving soil is not coupled yet: refused, naming the entry.
-    TempDir c("soilMobileWithWater");
-    LayerCase k;
-    writeLayerCase(c, k);
-    std::string fill = c.read("system/fillDict");
-    fill.replace(fill.rfind('}'), 1, "water { shape box; min (0 0.05); max (0.02 0.06); phase liquid; mode fill; }\n}");
-    c.write("system/fillDict", fill);
-    c.write("constant/liquidProperties", liquidProperties(1000, 1e-3, 10));
-    const auto r = run(c);
-    CHECK(r.exitCode != 0);
-    CHECK_THAT(r.output, Contains("soilProperties:") && Contains("skeleton elastoplastic with liquid"));
 }

@@ -69,15 +69,20 @@ public:
         wallCells_.build(p.wall.x);
         wallAtBuild_ = p.wall.x;
         wallVolume_.resize(p.wall.size());
-        for (std::size_t k = 0; k < p.wall.size(); ++k) wallVolume_[k] = p.wall.m[k] / p.wall.rho[k];
+        for (std::size_t k = 0; k < p.wall.size(); ++k) wallVolume_[k] = p.wall.m[k] / (rhoW_ > 0 ? rhoW_ : p.wall.rho[k]);
         // The filled dry density m/dp^D (constant, so a restart keeps the same c): the lightest soil's wave is the fastest.
         cellVolume_ = std::pow(dp_, D);
         rhoRef_ = S.empty() ? 1 : *std::min_element(S.m.begin(), S.m.end()) / cellVolume_;
         prm_.c = sk_.law->pWaveSpeed(rhoRef_);
         soil::addStressFields(S);
         soil::gatherStress(S, sigma_, state_);
+        if (!freshStart && S.hasField(poreField[0])) {
+            poreAcc_.resize(S.size());
+            for (int k = 0; k < D; ++k)
+                for (std::size_t i = 0; i < S.size(); ++i) poreAcc_[i][k] = S.field(poreField[k])[i];
+        }
         if (freshStart && sk_.geostatic) {
-            soil::geostaticStress(S, g_, sk_.K0 >= 0 ? sk_.K0 : sk_.law->restLateralRatio(), dp_, sigma_);
+            soil::geostaticStress(S, g_, sk_.K0 >= 0 ? sk_.K0 : sk_.law->restLateralRatio(), dp_, sigma_, waterX_, rhoW_);
             // Onto the yield surface: a K0 state may lie outside a weak soil's cone.
             std::vector<Tensor> zero(S.size(), Tensor::Zero());
             sk_.law->updateStresses(zero.data(), zero.data(), 0, sigma_.data(), state_.data(), S.size());
@@ -97,65 +102,102 @@ public:
     void setMaxCo(Real c) { maxCo_ = c; }
 
     void step(Particles<D>& p, Real time, Real dt, long index, StepReport<D>& rep) override {
+        drift(p, time, dt, index, rep, true);
+        if (rep.nonFinite) return;
+        advanceStress(p, dt);
+        forces(p);
+        typename Timers::Scope t(this->timers_, "integration");
+        kickSoil(p.solid, Real(0.5) * dt);
+        finishStep(p.solid);
+    }
+
+    // The step's phases, which a coupled model (CoupledSoilWaterModel) interleaves with the liquid's.
+    void kickSoil(ParticleSet<D>& S, Real tau) {
+        const long N = static_cast<long>(S.size());
+#pragma omp parallel for schedule(static)
+        for (long i = 0; i < N; ++i) S.v[i] += tau * S.a[i];
+    }
+    // x += dt v (after a half kick when kick is true), the walls moved, the lists updated.
+    void drift(Particles<D>& p, Real time, Real dt, long index, StepReport<D>& rep, bool kick) {
         auto& S = p.solid;
         {
             typename Timers::Scope t(this->timers_, "integration");
-            kickDrift<D>(S, box_, dt, rep);
+            kickDrift<D>(S, box_, dt, rep, kick);
             if (rep.nonFinite) return;
             bodies_.move(p.wall, time);
         }
-        {
-            typename Timers::Scope t(this->timers_, "neighbour search");
-            const bool reorder = s_.reorderInterval > 0 && index % s_.reorderInterval == 0;
-            if (reorder) {
-                orderCells_.build(S.x);
-                S.permute(orderCells_.order());
+        typename Timers::Scope t(this->timers_, "neighbour search");
+        const bool reorder = s_.reorderInterval > 0 && index % s_.reorderInterval == 0;
+        if (reorder) {
+            orderCells_.build(S.x);
+            const auto order = orderCells_.order();
+            S.permute(order);
+            if (poreAcc_.size() == order.size()) {  // the pore force follows its particle (the walls read it before it is renewed)
+                std::vector<Vec<D>> moved(order.size());
+                for (std::size_t k = 0; k < order.size(); ++k) moved[k] = poreAcc_[order[k]];
+                poreAcc_.swap(moved);
             }
-            updateLists(p, reorder || wallsLeftSkin(p.wall));
         }
-        {
-            typename Timers::Scope t(this->timers_, "stress");
-            soil::gatherStress(S, sigma_, state_);
-            walls(p);  // the ghost velocities of the half-step velocity
-            eps_.resize(S.size());
-            spin_.resize(S.size());
-            S.drho.resize(S.size());
-            soil::skeletonRates<D, K>(S, pairs_, p.wall.x, wallState_, wallVolume_, soilWall_, kernel_, eps_, spin_, S.drho);
-            const long N = static_cast<long>(S.size());
-            auto& n = S.field("porosity");
-            const auto& rs = S.field("soilDensity");
-            forThreadShares(N, [&](long b, long e) {
-                sk_.law->updateStresses(eps_.data() + b, spin_.data() + b, dt, sigma_.data() + b, state_.data() + b, std::size_t(e - b));
-                for (long i = b; i < e; ++i) {
-                    S.rho[i] += dt * S.drho[i];
-                    // Spread beyond maxDilation times its filled volume a particle is a
-                    // spray of grains, which the continuum does not describe: it carries
-                    // no stress and keeps that density (at 1 % of it, sigma/rho^2 threw a
-                    // grain through a wall in the a = 4 collapse).
-                    const Real rhoMin = S.m[i] / (cellVolume_ * sk_.maxDilation);
-                    if (S.rho[i] < rhoMin) {
-                        S.rho[i] = rhoMin;
-                        sigma_[i].setZero();
-                    }
-                    n[i] = 1 - S.rho[i] / rs[i];
+        updateLists(p, reorder || wallsLeftSkin(p.wall));
+    }
+    // The stress and the density (hence the porosity) from the half-step velocity.
+    void advanceStress(Particles<D>& p, Real dt) {
+        typename Timers::Scope t(this->timers_, "stress");
+        auto& S = p.solid;
+        soil::gatherStress(S, sigma_, state_);
+        walls(p);  // the ghost velocities of the half-step velocity
+        eps_.resize(S.size());
+        spin_.resize(S.size());
+        S.drho.resize(S.size());
+        soil::skeletonRates<D, K>(S, pairs_, p.wall.x, wallState_, wallVolume_, soilWall_, kernel_, eps_, spin_, S.drho);
+        const long N = static_cast<long>(S.size());
+        auto& n = S.field("porosity");
+        const auto& rs = S.field("soilDensity");
+        forThreadShares(N, [&](long b, long e) {
+            sk_.law->updateStresses(eps_.data() + b, spin_.data() + b, dt, sigma_.data() + b, state_.data() + b, std::size_t(e - b));
+            for (long i = b; i < e; ++i) {
+                S.rho[i] += dt * S.drho[i];
+                // Spread beyond maxDilation times its filled volume a particle is a
+                // spray of grains, which the continuum does not describe: it carries
+                // no stress and keeps that density (at 1 % of it, sigma/rho^2 threw a
+                // grain through a wall in the a = 4 collapse).
+                const Real rhoMin = S.m[i] / (cellVolume_ * sk_.maxDilation);
+                if (S.rho[i] < rhoMin) {
+                    S.rho[i] = rhoMin;
+                    sigma_[i].setZero();
                 }
-            });
-        }
-        {
-            typename Timers::Scope t(this->timers_, "forces");
-            walls(p);
-            pairState(S);
-            soil::skeletonAcceleration<D, K>(S, soilState_, pairs_, p.wall.x, wallState_, soilWall_, kernel_, prm_);
-        }
-        {
-            typename Timers::Scope t(this->timers_, "integration");
-            const long N = static_cast<long>(S.size());
-            const Real hdt = Real(0.5) * dt;
+                n[i] = 1 - S.rho[i] / rs[i];
+            }
+        });
+    }
+    // The acceleration: stress divergence, gravity, damping, and with pore water -grad p/rho_s.
+    void forces(Particles<D>& p) {
+        typename Timers::Scope t(this->timers_, "forces");
+        auto& S = p.solid;
+        walls(p);
+        pairState(S);
+        soil::skeletonAcceleration<D, K>(S, soilState_, pairs_, p.wall.x, wallState_, soilWall_, kernel_, prm_);
+        if (poreAcc_.size() != S.size()) return;
+        const long N = static_cast<long>(S.size());
 #pragma omp parallel for schedule(static)
-            for (long i = 0; i < N; ++i) S.v[i] += hdt * S.a[i];
-            soil::scatterStress(S, sigma_, state_);
+        for (long i = 0; i < N; ++i) S.a[i] -= poreAcc_[i];
+    }
+    void finishStep(ParticleSet<D>& S) {
+        soil::scatterStress(S, sigma_, state_);
+        if (poreAcc_.size() != S.size()) return;
+        // Written, so that a restart's walls read the same pore force as the uninterrupted run's.
+        for (int k = 0; k < D; ++k) {
+            auto& f = S.hasField(poreField[k]) ? S.field(poreField[k]) : S.addField(poreField[k]);
+            for (std::size_t i = 0; i < S.size(); ++i) f[i] = poreAcc_[i][k];
         }
     }
+
+    // Pore water (a coupled model): grad p/rho_s per soil particle, which forces() subtracts.
+    std::vector<Vec<D>>& poreAcceleration() { return poreAcc_; }
+    // The liquid's positions and rest density (before initialise): a geostatic start
+    // under water, and the walls' volumes m/rho0 (their density is the liquid's
+    // extrapolated one, which changes, and a restart would read it from the file).
+    void setPoreWater(std::vector<Vec<D>> waterX, Real rhoW) { waterX_ = std::move(waterX); rhoW_ = rhoW; }
 
     std::vector<BodyLoad<D>> wallLoads(const Particles<D>& p, Real t) const override {
         return bodies_.loads(p.wall, soil::skeletonWallForces<D, K>(p.solid, soilState_, p.wall.x, wallState_, wallSoil_, kernel_, prm_), t);
@@ -176,7 +218,8 @@ private:
         return bodies_.moving() && movedMoreThan<D>(W.x, wallAtBuild_, Real(0.5) * pairs_.skin());
     }
     void walls(const Particles<D>& p) {
-        soil::soilWallState<D, K>(p.wall, wallVolume_, p.solid, sigma_, wallSoil_, kernel_, g_, sk_.wallSlip, wallState_);
+        soil::soilWallState<D, K>(p.wall, wallVolume_, p.solid, sigma_, wallSoil_, kernel_, g_, sk_.wallSlip, wallState_,
+                                  poreAcc_.size() == p.solid.size() ? &poreAcc_ : nullptr);
     }
     // sigma/rho^2, the artificial stress and the velocities the pairs read.
     void pairState(const ParticleSet<D>& S) {
@@ -211,6 +254,10 @@ private:
     std::vector<Tensor> sigma_, eps_, spin_;
     std::vector<SoilPointState> state_;
     soil::SkeletonPairState<D> soilState_, wallState_;
+    std::vector<Vec<D>> poreAcc_;  // grad p/rho_s (empty: dry)
+    static constexpr const char* poreField[3] = {"poreGradientX", "poreGradientY", "poreGradientZ"};  // grad p/rho_s [m/s^2]
+    std::vector<Vec<D>> waterX_;   // for the geostatic start only
+    Real rhoW_ = 0;                // the liquid's rest density (0: dry)
 };
 
 }  // namespace sph

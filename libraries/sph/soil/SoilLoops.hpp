@@ -216,7 +216,7 @@ struct SoilMomentumParams {
     Vec<D> g = Vec<D>::Zero();
 };
 
-// Non-drag acceleration of the liquid: nEff_i times the SPH pressure term over
+// Non-drag acceleration of the liquid (its pressure part alone into pressureAcc when given): nEff_i times the SPH pressure term over
 // bulk densities (mixture theory: -(1/rho0) grad p per unit liquid mass, §4),
 // Morris viscosity, optional Monaghan viscosity, gravity. The drag is applied
 // exactly by the integrator.
@@ -230,7 +230,7 @@ struct SoilMomentumParams {
 template <int D, class K, PressureForm Form, Viscosity Visc, bool Pull = false>
 void soilAcceleration(ParticleSet<D>& liq, const LiquidWork<D>& w, const VerletList<D>& liqList,
                       const ParticleSet<D>& wall, const std::vector<Real>& wallVolume, const CrossList<D>& liqWall,
-                      Real hWall, const SoilMomentumParams<D>& prm) {
+                      Real hWall, const SoilMomentumParams<D>& prm, Vec<D>* pressureAcc = nullptr) {
     static_assert(!Pull || Form == PressureForm::volume, "the dry-soil pull is a boundary condition of the volume form");
     constexpr bool laminar = Visc != Viscosity::artificial;
     constexpr bool artificial = Visc != Viscosity::laminar;
@@ -273,6 +273,7 @@ void soilAcceleration(ParticleSet<D>& liq, const LiquidWork<D>& w, const VerletL
             pair(wall.rho[j] * wallVolume[j], wall.p[j], wall.rho[j], wall.vb[j], xij, r2, hiw);
         });
         liq.a[i] = w.nEff[i] * pres + visc + prm.g;
+        if (pressureAcc) pressureAcc[i] = w.nEff[i] * pres;  // a moving soil's pore force reads it (CouplingLoops.hpp)
     }
 }
 

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <vector>
 
@@ -96,8 +97,14 @@ Mat<D> artificialStress(const Tensor& sigma, Real rho, Real epsilon) {
 // K0 sigma_v across it (the out-of-plane stress too), depth measured from the
 // top of the soil above each particle (the highest particle of its column of
 // width dp, plus dp/2: where the particle volumes end).
+// With pore water (waterX, the liquid's positions, and rhoW): the effective
+// stress, each layer below the water table weighing (rho - (1 - n) rho_w) g
+// (buoyancy). The water table is the top of the liquid in the particle's
+// column (its highest particle plus dp/2), or the highest liquid overall
+// where a column holds none.
 template <int D>
-void geostaticStress(const ParticleSet<D>& S, const Vec<D>& g, Real K0, Real dp, std::vector<Tensor>& sigma) {
+void geostaticStress(const ParticleSet<D>& S, const Vec<D>& g, Real K0, Real dp, std::vector<Tensor>& sigma,
+                     const std::vector<Vec<D>>& waterX = {}, Real rhoW = 0) {
     const Real gm = g.norm();
     if (gm == 0) return;
     const Vec<D> up = -g / gm;
@@ -112,20 +119,34 @@ void geostaticStress(const ParticleSet<D>& S, const Vec<D>& g, Real K0, Real dp,
         const long a = std::lround(x.dot(e1) / dp), b = D == 3 ? std::lround(x.dot(e2) / dp) : 0;
         return std::pair<long, long>(a, b);
     };
-    std::map<std::pair<long, long>, Real> top;
-    for (std::size_t i = 0; i < S.size(); ++i) {
-        const auto key = column(S.x[i]);
-        const Real z = up.dot(S.x[i]);
-        auto it = top.find(key);
-        if (it == top.end()) top.emplace(key, z); else it->second = std::max(it->second, z);
-    }
+    using Tops = std::map<std::pair<long, long>, Real>;
+    auto highest = [&](const std::vector<Vec<D>>& x) {
+        Tops top;
+        for (const auto& xi : x) {
+            const Real z = up.dot(xi);
+            auto [it, fresh] = top.emplace(column(xi), z);
+            if (!fresh) it->second = std::max(it->second, z);
+        }
+        return top;
+    };
+    const Tops top = highest(S.x), water = highest(waterX);
+    Real waterMax = -std::numeric_limits<Real>::infinity();
+    for (const auto& [k, z] : water) waterMax = std::max(waterMax, z);
+    const bool wet = !water.empty() && rhoW > 0;
+    const auto* n = S.hasField("porosity") ? &S.extra.at("porosity") : nullptr;
     Tensor U = Tensor::Zero();  // up (x) up, embedded in 3D
     for (int a = 0; a < D; ++a)
         for (int b = 0; b < D; ++b) U(a, b) = up[a] * up[b];
     sigma.resize(S.size());
     for (std::size_t i = 0; i < S.size(); ++i) {
-        const Real depth = top.at(column(S.x[i])) + dp / 2 - up.dot(S.x[i]);
-        const Real sv = -S.rho[i] * gm * depth;
+        const Real z = up.dot(S.x[i]);
+        const Real depth = top.at(column(S.x[i])) + dp / 2 - z;
+        Real sv = -S.rho[i] * gm * depth;
+        if (wet && n) {
+            const auto it = water.find(column(S.x[i]));
+            const Real table = (it != water.end() ? it->second : waterMax) + dp / 2;
+            sv += (1 - (*n)[i]) * rhoW * gm * std::clamp(table - z, Real(0), depth);
+        }
         sigma[i] = K0 * sv * (Tensor::Identity() - U) + sv * U;
     }
 }

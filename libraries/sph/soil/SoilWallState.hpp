@@ -8,6 +8,8 @@
 //  - noSlip (a rough wall): 2 v_w - <v_f>, and the wall passes on the soil's shear;
 //  - freeSlip (a smooth wall): <v_f> with its normal part mirrored (n_w, from
 //    the wall into the soil, along -<x_wf>), and no shear traction.
+// With pore water the soil's body force is g - grad p/rho_s (buoyancy), and
+// the extrapolation reads it per soil particle (poreAcc, grad p/rho_s; null when dry).
 // A wall friction angle between the two (Coulomb) is not here yet: capping the
 // wall particles' shear at tan(delta) times the normal traction held a block
 // as if delta were 25 deg for 20 (the pair's own soil stress carries shear too).
@@ -24,13 +26,13 @@ namespace sph::soil {
 template <int D, class K>
 void soilWallState(const ParticleSet<D>& W, const std::vector<Real>& wallVolume, const ParticleSet<D>& S,
                    const std::vector<Tensor>& sigma, const CrossList<D>& wallSoil, const K& kernel, const Vec<D>& g,
-                   SoilWallSlip slip, SkeletonPairState<D>& out) {
+                   SoilWallSlip slip, SkeletonPairState<D>& out, const std::vector<Vec<D>>* poreAcc = nullptr) {
     out.resize(W.size());
     const bool smooth = slip == SoilWallSlip::freeSlip;
     const long N = static_cast<long>(W.size());
 #pragma omp parallel for schedule(static)
     for (long k = 0; k < N; ++k) {
-        Real sumW = 0, sumRho = 0;
+        Real sumW = 0, sumRho = 0, sumPore = 0;
         Tensor sumS = Tensor::Zero();
         Vec<D> sumRhoX = Vec<D>::Zero(), sumX = Vec<D>::Zero(), sumV = Vec<D>::Zero();
         wallSoil.forEach(std::size_t(k), W.x, S.x, [&](std::uint32_t f, const Vec<D>& xkf, Real r2) {
@@ -41,6 +43,7 @@ void soilWallState(const ParticleSet<D>& W, const std::vector<Real>& wallVolume,
             sumRhoX += (w * S.rho[f]) * xkf;
             sumX += w * xkf;
             sumV += w * S.v[f];
+            if (poreAcc) sumPore += w * S.rho[f] * (*poreAcc)[f].dot(xkf);
         });
         if (!(sumW > 0)) {  // no soil near: the wall takes no part
             out.m[k] = 0;
@@ -50,7 +53,7 @@ void soilWallState(const ParticleSet<D>& W, const std::vector<Real>& wallVolume,
             continue;
         }
         const Real rho = sumRho / sumW;
-        Tensor s = sumS / sumW - ((g - W.a[k]).dot(sumRhoX) / sumW) * Tensor::Identity();
+        Tensor s = sumS / sumW - (((g - W.a[k]).dot(sumRhoX) - sumPore) / sumW) * Tensor::Identity();
         const Vec<D> vbar = sumV / sumW;
         const Real xn = sumX.norm();
         const Vec<D> n = xn > 0 ? Vec<D>(-sumX / xn) : Vec<D>::Zero();

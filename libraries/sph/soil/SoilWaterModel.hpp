@@ -1,9 +1,13 @@
 #pragma once
 // Liquid + fixed porous soil skeleton (MODEL.md §4, §5, §8). The soil is data:
 // its cells, volumes and g/K are computed once and never integrated or sorted.
+// With mobileSoil the soil moves (CoupledSoilWaterModel integrates it): its
+// volumes, cells and lists are refreshed every step, and the drag pulls the
+// liquid towards the soil's velocity and gives the soil its reaction (CouplingLoops.hpp).
 // The seepage drag is stiff (rate n g/K ~ 1e5 1/s for fine sand), so each
 // half kick solves dv/dt = a - beta v exactly: the step stays the CFL step.
 #include "sph/liquid/LiquidProperties.hpp"
+#include "sph/soil/CouplingLoops.hpp"
 #include "sph/soil/SoilLoops.hpp"
 #include "sph/soil/SoilProperties.hpp"
 #include "sph/solver/StepModel.hpp"
@@ -20,8 +24,8 @@ template <int D, class K>
 class SoilWaterModel : public StepModel<D> {
 public:
     SoilWaterModel(const Schemes& s, const LiquidProperties& lp, const SoilProperties& sp, const Vec<D>& g,
-                   const Box<D>& box, Real dp, soil::PressureForm form)
-        : s_(s), lp_(lp), sp_(sp), g_(g), box_(box), dp_(dp), h0_(s.hCoeff * dp), form_(form) {
+                   const Box<D>& box, Real dp, soil::PressureForm form, bool mobileSoil = false)
+        : s_(s), lp_(lp), sp_(sp), g_(g), box_(box), dp_(dp), h0_(s.hCoeff * dp), form_(form), mobile_(mobileSoil) {
         // Grid for the base smoothing length, 5 % wider: the adaptive h of
         // liquid at a slightly low density (h a few % above h0) would otherwise
         // make every query reach a second ring of cells (2.8x the candidates;
@@ -74,6 +78,7 @@ public:
         const bool keepRate = !freshStart && sp_.nonlinearDrag() && hadRate;
         std::vector<Real> rate;
         if (keepRate) rate = L.field("dragRate");
+        restartH_ = !freshStart && sp_.adaptiveSmoothing && L.hasField("smoothingLength");
         neighbourhood(p, 0, false);
         if (keepRate) L.field("dragRate") = rate;
         if (freshStart) {
@@ -101,23 +106,39 @@ public:
     void setMaxCo(Real c) { maxCo_ = c; }
 
     void step(Particles<D>& p, Real, Real dt, long index, StepReport<D>& rep) override {
+        kickLiquid(p, Real(0.5) * dt);
+        drift(p, dt, rep);
+        if (rep.nonFinite) return;
+        update(p, dt, index);
+        kickLiquid(p, Real(0.5) * dt);
+        finishStep(p);
+    }
+
+    // The step's phases, which CoupledSoilWaterModel interleaves with the soil's.
+    void kickLiquid(Particles<D>& p, Real tau) {
+        typename Timers::Scope t(this->timers_, "integration");
+        kick(p, tau);
+    }
+    void finishStep(Particles<D>& p) { outletVelocities(p.liquid); }
+    void drift(Particles<D>& p, Real dt, StepReport<D>& rep) {
+        typename Timers::Scope t(this->timers_, "integration");
         auto& L = p.liquid;
-        {
-            typename Timers::Scope t(this->timers_, "integration");
-            kick(L, Real(0.5) * dt);
-            long outside = 0, bad = 0;
-            const long N = static_cast<long>(L.size());
+        long outside = 0, bad = 0;
+        const long N = static_cast<long>(L.size());
 #pragma omp parallel for schedule(static) reduction(+ : outside, bad)
-            for (long i = 0; i < N; ++i) {
-                L.x[i] += dt * L.v[i];
-                box_.wrap(L.x[i]);
-                if (!L.x[i].allFinite() || !L.v[i].allFinite()) ++bad;
-                else if (!box_.contains(L.x[i])) ++outside;
-            }
-            collectLeaving(L, box_, bad, outside, rep);
-            if (rep.nonFinite) return;
-            resizeWork(L.size());
+        for (long i = 0; i < N; ++i) {
+            L.x[i] += dt * L.v[i];
+            box_.wrap(L.x[i]);
+            if (!L.x[i].allFinite() || !L.v[i].allFinite()) ++bad;
+            else if (!box_.contains(L.x[i])) ++outside;
         }
+        collectLeaving(L, box_, bad, outside, rep);
+        if (rep.nonFinite) return;
+        resizeWork(L.size());
+    }
+    // At the drifted positions: neighbours, porosity and drag rate, density, pressure, walls, accelerations.
+    void update(Particles<D>& p, Real dt, long index) {
+        auto& L = p.liquid;
         neighbourhood(p, index, true);
         {
             typename Timers::Scope t(this->timers_, "density");
@@ -135,20 +156,30 @@ public:
             typename Timers::Scope t(this->timers_, "forces");
             forces(p);
         }
-        {
-            typename Timers::Scope t(this->timers_, "integration");
-            kick(L, Real(0.5) * dt);
-            outletVelocities(L);
-        }
     }
-
+    // A moving soil's share of the last half kick's drag (minus the liquid's, CouplingLoops.hpp).
+    void dragReaction(Particles<D>& p) {
+        typename Timers::Scope t(this->timers_, "integration");
+        soil::dragReaction<D, K>(p.solid, p.liquid, solidLiq_, sc_, exchange_);
+    }
+    // grad p/rho_s at each soil particle, from the liquid's pressure force now.
+    void poreAcceleration(const Particles<D>& p, std::vector<Vec<D>>& acc) {
+        typename Timers::Scope t(this->timers_, "forces");
+        soil::porePressureAcceleration<D, K>(p.solid, p.liquid, w_, pressureAcc_, solidLiq_, solidCells_, h0_, exchange_.hs, acc);
+    }
 private:
     // v <- v e^{-beta tau} + a (1 - e^{-beta tau})/beta: exact for the linear drag
     // towards the (fixed) solid's velocity, and v + a tau where there is no soil.
     // A nonlinear law's beta is that of the neighbourhood pass (lagged): still
     // exact for that rate, so stable at any beta dt.
-    void kick(ParticleSet<D>& L, Real tau) {
+    void kick(Particles<D>& p, Real tau) {
+        auto& L = p.liquid;
         auto& beta = L.field("dragRate");
+        if (mobile_) {
+            exchange_.resize(L.size());
+            soil::dragKick<D, K>(L, w_, beta, p.solid, liqSolid_, sc_, tau, exchange_, [&](long i) { return inBuffer(std::size_t(i)); });
+            return;
+        }
         const long N = static_cast<long>(L.size());
 #pragma omp parallel for schedule(static)
         for (long i = 0; i < N; ++i) {
@@ -260,6 +291,10 @@ private:
 
     // Smoothing lengths, cells, porosity and drag rate at the current positions.
     void neighbourhood(Particles<D>& p, long index, bool reorder) {
+        if (mobile_) {  // the soil moved: its volumes (from its density), cells and the walls' porosity
+            setupSolid(p);
+            setupWalls(p);
+        }
         neighbourSearch(p, index, reorder);
         // Timed apart from the search (the two used to nest and count twice).
         typename Timers::Scope t(this->timers_, "porosity and drag");
@@ -274,6 +309,20 @@ private:
             forThreadShares(static_cast<long>(L.size()), [&](long b, long e) { scaleDrag(L, beta, b, e); });
         }
         markOutletBuffer(L);
+        if (mobile_) soilNeighbours(p);
+    }
+
+    // A moving soil's liquid neighbours (each liquid particle's soil width h_s),
+    // for the drag reaction and the pore pressure on the soil.
+    void soilNeighbours(const Particles<D>& p) {
+        const auto& L = p.liquid;
+        exchange_.resize(L.size());
+        Real hsMax = 0;
+        for (std::size_t i = 0; i < L.size(); ++i) {
+            exchange_.hs[i] = sp_.porosityCorrection ? w_.h[i] : Real(0.5) * (w_.h[i] + h0_);
+            hsMax = std::max(hsMax, exchange_.hs[i]);
+        }
+        solidLiq_.build(p.solid.x, L.x, liqCells_, K::supportFactor * hsMax);
     }
 
     // The outflow buffer (constant/domain outflowBuffer): the liquid within it
@@ -339,16 +388,27 @@ private:
         const long N = static_cast<long>(L.size());
         Real hMax = h0_;
         const Real hCap = sp_.maxSmoothingRatio * h0_;
+        const Real* fileH = restartH_ ? L.field("smoothingLength").data() : nullptr;
 #pragma omp parallel for schedule(static) reduction(max : hMax)
         for (long i = 0; i < N; ++i) {
             Real h = h0_;
-            if (sp_.adaptiveSmoothing) {
+            if (fileH) {
+                h = fileH[i];
+            } else if (sp_.adaptiveSmoothing) {
                 const Real vol = L.m[i] / L.rho[i];
                 h = std::clamp(s_.hCoeff * std::pow(vol, Real(1) / D), h0_, hCap);
             }
             w_.h[i] = h;
             hMax = std::max(hMax, h);
         }
+        // Adaptive h comes from the density before the step's density update, which
+        // a time folder does not hold: written, so that a restart's first
+        // neighbourhood uses the same h as the uninterrupted run (bit-exact restarts).
+        if (sp_.adaptiveSmoothing) {
+            if (!L.hasField("smoothingLength")) L.addField("smoothingLength");
+            L.field("smoothingLength") = w_.h;
+        }
+        restartH_ = false;
         hMax_ = hMax;
         liqCells_.build(L.x);
         const bool renumber = reorder && s_.reorderInterval > 0 && index % s_.reorderInterval == 0;
@@ -390,7 +450,7 @@ private:
         const auto& L = p.liquid;
         const long N = static_cast<long>(L.size());
         const Real skin = s_.neighbourSkin * K::supportFactor * h0_;
-        bool rebuild = force || fixedX0_.size() != L.size();
+        bool rebuild = force || mobile_ || fixedX0_.size() != L.size();
         if (!rebuild) {
             Real m = 0;
 #pragma omp parallel for schedule(static) reduction(max : m)
@@ -465,10 +525,12 @@ private:
     template <soil::PressureForm F, bool Pull>
     void forcesWith(Particles<D>& p) {
         auto& L = p.liquid;
+        if (mobile_) pressureAcc_.resize(L.size());
+        Vec<D>* pa = mobile_ ? pressureAcc_.data() : nullptr;
         switch (s_.viscosity) {
-            case Viscosity::laminar: soil::soilAcceleration<D, K, F, Viscosity::laminar, Pull>(L, w_, liqList_, p.wall, wallVolume_, liqWall_, h0_, mom_); break;
-            case Viscosity::artificial: soil::soilAcceleration<D, K, F, Viscosity::artificial, Pull>(L, w_, liqList_, p.wall, wallVolume_, liqWall_, h0_, mom_); break;
-            case Viscosity::laminarArtificial: soil::soilAcceleration<D, K, F, Viscosity::laminarArtificial, Pull>(L, w_, liqList_, p.wall, wallVolume_, liqWall_, h0_, mom_); break;
+            case Viscosity::laminar: soil::soilAcceleration<D, K, F, Viscosity::laminar, Pull>(L, w_, liqList_, p.wall, wallVolume_, liqWall_, h0_, mom_, pa); break;
+            case Viscosity::artificial: soil::soilAcceleration<D, K, F, Viscosity::artificial, Pull>(L, w_, liqList_, p.wall, wallVolume_, liqWall_, h0_, mom_, pa); break;
+            case Viscosity::laminarArtificial: soil::soilAcceleration<D, K, F, Viscosity::laminarArtificial, Pull>(L, w_, liqList_, p.wall, wallVolume_, liqWall_, h0_, mom_, pa); break;
             case Viscosity::laminarMonaghan: throw std::logic_error("laminarMonaghan with soil: the solver refuses it");
         }
     }
@@ -495,6 +557,11 @@ private:
     Real hMax_ = 0;
     CellList<D> liqCells_, wallCells_, solidCells_;
     CrossList<D> liqSolid_, liqWall_;  // fixed neighbours of the liquid (updateFixedNeighbours)
+    CrossList<D> solidLiq_;            // a moving soil's liquid neighbours
+    soil::DragExchange<D> exchange_;   // a moving soil's drag impulses
+    std::vector<Vec<D>> pressureAcc_;  // a moving soil's pore force reads the liquid's pressure acceleration
+    bool mobile_ = false;
+    bool restartH_ = false;            // the first neighbourhood of a restart reads h from the time folder
     std::vector<Vec<D>> fixedX0_;
     std::vector<Real> fixedH0_;
     long fixedBuilds_ = 0;

@@ -6,6 +6,7 @@
 #include "sph/kernels/KernelList.hpp"
 #include "sph/solver/CaseRunner.hpp"
 #include "sph/solver/LiquidModel.hpp"
+#include "sph/soil/CoupledSoilWaterModel.hpp"
 #include "sph/soil/GranularModel.hpp"
 #include "sph/soil/SkeletonProperties.hpp"
 #include "sph/soil/SoilWaterModel.hpp"
@@ -31,12 +32,10 @@ std::unique_ptr<StepModel<D>> makeSoilWaterModel(const std::string& caseDir, Rea
     if (sk.mobile) {
         const Dictionary spDict = Dictionary::fromFile(spFile);
         SoilProperties::read(spDict);  // every key checked, so a misspelt one stops here too
-        if (!p.liquid.empty())
-            throw InputError("skeleton elastoplastic with liquid: the moving soil is coupled with water in a later release "
-                             "(issue 13); this case has " + std::to_string(p.liquid.size()) + " liquid particles. Run the dry "
-                             "soil alone, or the water with skeleton fixed", spFile, spDict.lineOf("skeleton"));
         if (p.solid.empty())
             throw InputError("skeleton elastoplastic moves the soil, and this case has no solid particles", spFile, spDict.lineOf("skeleton"));
+    }
+    if (sk.mobile && p.liquid.empty()) {
         rejectOutflowBuffer(caseDir, "the outflow buffer is an open boundary for water, and this dry soil case has no liquid; remove the entry");
         withKernel<D>(s.kernel, s.hCoeff * dp, [&](auto kernel) {
             auto m = std::make_unique<GranularModel<D, decltype(kernel)>>(s, sk, g, box, dp, WallBodies<D>::read(caseDir));
@@ -77,11 +76,26 @@ std::unique_ptr<StepModel<D>> makeSoilWaterModel(const std::string& caseDir, Rea
     // Default with soil: the volume form (see SoilLoops.hpp).
     const auto form = s.pressureGradient == "symmetric" ? soil::PressureForm::symmetric
                       : s.pressureGradient == "difference" ? soil::PressureForm::difference : soil::PressureForm::volume;
-    withKernel<D>(s.kernel, s.hCoeff * dp, [&](auto kernel) {
-        auto m = std::make_unique<SoilWaterModel<D, decltype(kernel)>>(s, lp, sp, g, box, dp, form);
-        m->setMaxCo(tc.maxCo);
-        model = std::move(m);
-    });
+    if (sk.mobile) {
+        // Water in a moving soil: the liquid model on a soil that the granular model moves.
+        rejectOutflowBuffer(caseDir, "the outflow buffer is not yet available with a moving soil (skeleton elastoplastic); remove the entry");
+        if (!sp.porosityCorrection)
+            throw InputError("a moving soil needs the porosity-corrected density (model improved): the liquid's EOS reads the "
+                             "soil's moving porosity", spFile, Dictionary::fromFile(spFile).lineOf("model"));
+        withKernel<D>(s.kernel, s.hCoeff * dp, [&](auto kernel) {
+            using Kn = decltype(kernel);
+            auto m = std::make_unique<CoupledSoilWaterModel<D, Kn>>(SoilWaterModel<D, Kn>(s, lp, sp, g, box, dp, form, true),
+                                                                    GranularModel<D, Kn>(s, sk, g, box, dp, WallBodies<D>::read(caseDir)));
+            m->setMaxCo(tc.maxCo);
+            model = std::move(m);
+        });
+    } else {
+        withKernel<D>(s.kernel, s.hCoeff * dp, [&](auto kernel) {
+            auto m = std::make_unique<SoilWaterModel<D, decltype(kernel)>>(s, lp, sp, g, box, dp, form);
+            m->setMaxCo(tc.maxCo);
+            model = std::move(m);
+        });
+    }
     // Log the permeability in both units (MODEL.md §5).
     if (!p.solid.empty() && p.solid.extra.count("conductivity")) {
         const auto& K = p.solid.extra.at("conductivity");

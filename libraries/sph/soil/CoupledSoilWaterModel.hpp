@@ -1,0 +1,100 @@
+#pragma once
+// Water in a moving soil (issue 13): the liquid of SoilWaterModel and the
+// skeleton of GranularModel, advanced together by one kick-drift-kick with
+// the same step and coupled two ways (CouplingLoops.hpp, docs/theory.md
+// "Water in a moving soil"):
+//   half kick: the liquid relaxes towards the soil's velocity, the soil takes
+//              the reaction of every drag impulse, pair by pair;
+//   drift:     both phases;
+//   soil:      stress and density (so its porosity) from the half-step velocity;
+//   liquid:    porosity, drag rate, density, pressure, walls and forces,
+//              with the soil's new positions and porosity;
+//   soil:      stress divergence, gravity and -grad p/rho_s (the pore pressure);
+//   half kick: as the first.
+#include "sph/soil/GranularModel.hpp"
+#include "sph/soil/SoilWaterModel.hpp"
+
+#include <sstream>
+
+namespace sph {
+
+template <int D, class K>
+class CoupledSoilWaterModel : public StepModel<D> {
+public:
+    CoupledSoilWaterModel(SoilWaterModel<D, K> liquid, GranularModel<D, K> soil)
+        : liquid_(std::move(liquid)), soil_(std::move(soil)) {}
+
+    std::string describe() const override {
+        return liquid_.describe() + "\n         moving soil coupled with the water (drag both ways, pore pressure)\n         " + soil_.describe();
+    }
+    Real h() const override { return liquid_.h(); }
+    Real kernelRadius() const override { return liquid_.kernelRadius(); }
+    std::function<Real(Real)> kernelValue() const override { return liquid_.kernelValue(); }
+    Real rho0() const override { return liquid_.rho0(); }
+    Vec<D> gravity() const override { return liquid_.gravity(); }
+    const Box<D>& domain() const override { return liquid_.domain(); }
+    std::size_t integrated(const Particles<D>& p) const override { return p.liquid.size() + p.solid.size(); }
+    std::string statistics() const override { return liquid_.statistics() + soil_.statistics(); }
+
+    void initialise(Particles<D>& p, Real t, bool freshStart) override {
+        soil_.setPoreWater(p.liquid.x, liquid_.rho0());  // a geostatic start carries the buoyant weight
+        soil_.initialise(p, t, freshStart);
+        liquid_.initialise(p, t, freshStart);
+        if (!freshStart) return;  // the time folder holds the accelerations and the soil's pore force
+        liquid_.poreAcceleration(p, soil_.poreAcceleration());
+        soil_.forces(p);
+    }
+
+    StepLimit stableStep(const Particles<D>& p) const override {
+        const StepLimit a = liquid_.stableStep(p), b = soil_.stableStep(p);
+        return a.dt <= b.dt ? a : b;
+    }
+    void setMaxCo(Real c) {
+        liquid_.setMaxCo(c);
+        soil_.setMaxCo(c);
+    }
+
+    void step(Particles<D>& p, Real time, Real dt, long index, StepReport<D>& rep) override {
+        const Real half = Real(0.5) * dt;
+        kick(p, half);
+        {
+            typename Timers::Scope t(this->timers_, "integration");
+            liquid_.drift(p, dt, rep);
+            if (rep.nonFinite) return;
+        }
+        {
+            typename Timers::Scope t(this->timers_, "soil");
+            soil_.drift(p, time, dt, index, rep, false);
+            if (rep.nonFinite) return;
+            soil_.advanceStress(p, dt);
+        }
+        {
+            typename Timers::Scope t(this->timers_, "liquid");
+            liquid_.update(p, dt, index);
+        }
+        {
+            typename Timers::Scope t(this->timers_, "soil");
+            liquid_.poreAcceleration(p, soil_.poreAcceleration());
+            soil_.forces(p);
+        }
+        kick(p, half);
+        liquid_.finishStep(p);
+        soil_.finishStep(p.solid);
+    }
+
+    std::vector<BodyLoad<D>> wallLoads(const Particles<D>& p, Real t) const override { return soil_.wallLoads(p, t); }
+
+private:
+    // Both phases' half kick: the liquid's first (its drag impulses), then the soil's with their reaction.
+    void kick(Particles<D>& p, Real tau) {
+        typename Timers::Scope t(this->timers_, "coupled kick");
+        liquid_.kickLiquid(p, tau);
+        soil_.kickSoil(p.solid, tau);
+        liquid_.dragReaction(p);
+    }
+
+    SoilWaterModel<D, K> liquid_;
+    GranularModel<D, K> soil_;
+};
+
+}  // namespace sph

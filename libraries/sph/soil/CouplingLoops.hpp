@@ -1,0 +1,138 @@
+#pragma once
+// The liquid and a moving soil skeleton, two ways (issue 13, docs/theory.md
+// "Water in a moving soil"):
+//  - drag: each liquid particle i relaxes towards the soil's local velocity
+//    v_S,i = sum_j w_ij v_j / sum_j w_ij, w_ij = V_b,j (g/K)_j W(r_ij, h_s,i),
+//    the weights of its drag rate (SoilLoops.hpp, porosityAndDrag); the soil
+//    particle j receives -J_i w_ij / sum_k w_ik of i's drag impulse J_i, so the
+//    drag conserves momentum pair by pair, to round-off;
+//  - the relaxation is that of the pair of phases: the relative velocity
+//    u = v_L - v_S decays at beta (1 + mu), mu = rho_L/rho_S the bulk
+//    densities' ratio at i, and the exact solution of du/dt = -beta (1 + mu) u
+//    + (a_L - a_S) over the half kick sets the impulse: stable at any beta dt,
+//    also where the water outweighs the soil (mu > 1, where giving the soil
+//    the reaction of the fixed-soil relaxation diverges);
+//  - pore pressure on the soil: -(1 - n) grad p per unit volume, which is
+//    -grad p/rho_s per unit soil mass, grad p interpolated from the liquid's
+//    own pressure acceleration (porePressureAcceleration).
+#include "sph/neighbours/CrossList.hpp"
+#include "sph/particles/ParticleSet.hpp"
+#include "sph/soil/SoilLoops.hpp"
+
+#include <cmath>
+#include <vector>
+
+namespace sph::soil {
+
+// Per liquid particle: the drag impulse of the last half kick, the sum of its weights, its soil width h_s.
+template <int D>
+struct DragExchange {
+    std::vector<Vec<D>> J;
+    std::vector<Real> weight;
+    std::vector<Real> hs;
+    void resize(std::size_t n) { J.resize(n); weight.resize(n); hs.resize(n); }
+};
+
+// Half kick of the liquid, tau, with the drag towards the moving soil (beta: the drag rate per liquid particle).
+// skip(i): particles that something else moves (the outflow buffer).
+template <int D, class K, class Skip>
+void dragKick(ParticleSet<D>& L, const LiquidWork<D>& w, const std::vector<Real>& beta, const ParticleSet<D>& S,
+              const CrossList<D>& liqSolid, const SolidConstants& sc, Real tau, DragExchange<D>& ex, Skip&& skip) {
+    const long N = static_cast<long>(L.size());
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < N; ++i) {
+        ex.J[i].setZero();
+        ex.weight[i] = 0;
+        if (skip(i)) continue;
+        const Real hs = ex.hs[i], r2max = K::supportFactor * K::supportFactor * hs * hs;
+        Real ws = 0, ms = 0;
+        Vec<D> vS = Vec<D>::Zero(), aS = Vec<D>::Zero();
+        liqSolid.forEach(i, L.x, S.x, [&](std::uint32_t j, const Vec<D>&, Real r2) {
+            if (r2 >= r2max) return;
+            const Real W = K::W(std::sqrt(r2), hs);
+            const Real wij = sc.bulkVolume[j] * sc.gOverK[j] * W;
+            ws += wij;
+            ms += S.m[j] * W;
+            vS += wij * S.v[j];
+            aS += wij * S.a[j];
+        });
+        if (!(ws > 0) || !(beta[i] > 0) || !(ms > 0)) {
+            L.v[i] += tau * L.a[i];
+            continue;
+        }
+        vS /= ws;
+        aS /= ws;
+        const Real mu = L.rho[i] * w.wallOpen[i] / ms;  // rho_L / rho_S, both over the same open volume
+        const Real lam = beta[i] * (1 + mu), lt = lam * tau;
+        const Vec<D> u = L.v[i] - vS, da = L.a[i] - aS;
+        const Real e = std::exp(-lt), f = lt < Real(1e-12) ? tau : -std::expm1(-lt) / lam;
+        const Vec<D> delta = (e * u + f * da - u - tau * da) / (1 + mu);
+        L.v[i] += tau * L.a[i] + delta;
+        ex.J[i] = L.m[i] * delta;
+        ex.weight[i] = ws;
+    }
+}
+
+// The soil's share of the liquid's drag impulses (minus them, by the same weights): v_j += dv_j.
+template <int D, class K>
+void dragReaction(ParticleSet<D>& S, const ParticleSet<D>& L, const CrossList<D>& solidLiq, const SolidConstants& sc,
+                  const DragExchange<D>& ex) {
+    const long N = static_cast<long>(S.size());
+#pragma omp parallel for schedule(static)
+    for (long j = 0; j < N; ++j) {
+        Vec<D> J = Vec<D>::Zero();
+        const Real vg = sc.bulkVolume[j] * sc.gOverK[j];
+        solidLiq.forEach(j, S.x, L.x, [&](std::uint32_t i, const Vec<D>&, Real r2) {
+            const Real hs = ex.hs[i];
+            if (!(ex.weight[i] > 0) || r2 >= K::supportFactor * K::supportFactor * hs * hs) return;
+            J += (vg * K::W(std::sqrt(r2), hs) / ex.weight[i]) * ex.J[i];
+        });
+        S.v[j] -= J / S.m[j];
+    }
+}
+
+// The pore pressure's force on the soil, as grad p/rho_s per soil particle
+// (the acceleration it takes away). The liquid's pressure acceleration a_p is
+// -grad p/rho in the mixture (rho its intrinsic density), so grad p at soil
+// particle j is the interpolation of -rho a_p over the liquid around it:
+//   grad p_j = -sum_i V_i W(r_ij, h_s,i) rho_i a_p,i / max(S_L, S_S),
+// S_L = sum_i V_i W the liquid's share of the support, S_S = sum_k V_k W the
+// soil's own (bulk volumes). In saturated soil S_L is the larger, and the soil
+// feels the pressure gradient that holds the liquid, operator for operator: at
+// rest exactly Archimedes' buoyancy, also at the soil surface, where the
+// liquid's volumes do not tile space. Above the water table S_L < S_S and the
+// force falls with the liquid's share.
+// (A least-squares fit of grad p from the pressures read the liquid's pressure
+// bump at the soil surface, which its own SPH gradient does not see: the
+// effective stress was 10 Pa too high at every depth, at dp 2 and 1 mm. Each
+// liquid particle handing (1 - n)/n of its pressure force to the soil left 1-5
+// Pa: sum (1 - n_i) V_i is not the solid volume where the volumes do not tile.)
+template <int D, class K>
+void porePressureAcceleration(const ParticleSet<D>& S, const ParticleSet<D>& L, const LiquidWork<D>& w,
+                              const std::vector<Vec<D>>& pressureAcc, const CrossList<D>& solidLiq,
+                              const CellList<D>& solidCells, Real hSoil, const std::vector<Real>& hs,
+                              std::vector<Vec<D>>& acc) {
+    acc.resize(S.size());
+    const auto& rs = S.extra.at("soilDensity");
+    const K soilKernel(hSoil);
+    const long N = static_cast<long>(S.size());
+#pragma omp parallel for schedule(static)
+    for (long j = 0; j < N; ++j) {
+        Real SL = 0, SS = 0;
+        Vec<D> f = Vec<D>::Zero();
+        solidLiq.forEach(j, S.x, L.x, [&](std::uint32_t i, const Vec<D>&, Real r2) {
+            const Real h = hs[i];
+            if (r2 >= K::supportFactor * K::supportFactor * h * h) return;
+            const Real wt = L.m[i] / L.rho[i] * K::W(std::sqrt(r2), h);
+            SL += wt;
+            f += (wt * L.rho[i] / w.nEff[i]) * pressureAcc[i];
+        });
+        solidCells.forNeighbours(S.x[j], S.x, soilKernel.radius(), [&](std::uint32_t k, const Vec<D>&, Real r2) {
+            SS += S.m[k] / S.rho[k] * soilKernel.W(std::sqrt(r2));
+        });
+        const Real norm = std::max(SL, SS);
+        acc[j] = norm > 0 ? Vec<D>(-f / (norm * rs[j])) : Vec<D>::Zero();
+    }
+}
+
+}  // namespace sph::soil

@@ -1,0 +1,244 @@
+// Water in a moving soil (issue 13): soilWaterSph with liquid and skeleton
+// elastoplastic. The drag conserves momentum to round-off and relaxes the two
+// phases at the mixture's rate; a saturated layer under still water carries
+// its buoyant weight; a restart equals an uninterrupted run; bad input is refused.
+#include "../solver/CaseFixture.hpp"
+
+#include "sph/io/ParticleFile.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <sstream>
+
+using namespace sph;
+using namespace sph::test;
+using Catch::Matchers::Contains;
+
+namespace {
+
+constexpr Real g0 = 9.81, rhoW = 1000, rhoS = 2650;
+
+struct CoupledCase {
+    Real dp = 0.002, width = 0.02;
+    Real soilHeight = 0.04, waterHeight = 0.06;  // the water's top; soilHeight 0 for none
+    Real n = 0.4, K = 1e-3;
+    bool periodicY = false;                       // a uniform mixture, no walls
+    std::string waterVelocity = "(0 0)";
+    Real endTime = 0.1, writeInterval = 0;
+    std::string mobileSoil = "initialStress zero; damping 1000;";
+    std::string law = "type linearElastic; E 1e6; nu 0.3;";
+    std::string model = "improved";
+};
+
+void writeCoupledCase(const TempDir& c, const CoupledCase& k) {
+    std::ostringstream fill;
+    fill.precision(17);
+    fill << header("fillDict") << "dimension 2;\ndp " << k.dp << ";\nregions\n{\n";
+    if (!k.periodicY)
+        fill << "    floor { shape box; min (0 " << -4 * k.dp << "); max (" << k.width << " 0); phase wall; mode fill; }\n";
+    fill << "    soil { shape box; min (0 0); max (" << k.width << " " << k.soilHeight << "); phase solid; mode fill; porosity " << k.n
+         << "; soilDensity " << rhoS << "; hydraulicConductivity " << k.K << "; }\n"
+         << "    water { shape box; min (0 0); max (" << k.width << " " << k.waterHeight << "); phase liquid; mode fill; velocity "
+         << k.waterVelocity << (k.periodicY ? "" : "; hydrostatic yes") << "; }\n}\n";
+    c.write("system/fillDict", fill.str());
+    ControlDict cd;
+    cd.endTime = k.endTime;
+    cd.writeInterval = k.writeInterval > 0 ? k.writeInterval : k.endTime;
+    cd.logInterval = 100000;
+    std::string text = cd.text();
+    text.replace(text.find("liquidSph"), 9, "soilWaterSph");
+    c.write("system/controlDict", text);
+    c.write("system/sphSchemes", header("sphSchemes") + "kernel WendlandC2;\nsmoothingLength 1.5;\ndensityMethod continuity;\n"
+                                     "densityDiffusion { type Fourtakas; delta 0.1; }\nviscosity { type laminarArtificial; alpha 0.02; }\n");
+    c.write("constant/g", gravity(0, -g0));
+    c.write("constant/liquidProperties", liquidProperties(rhoW, 1e-3, 20));
+    std::ostringstream dom;
+    dom << header("domain");
+    if (k.periodicY) dom << "min (0 0);\nmax (" << k.width << " " << k.waterHeight << ");\nperiodic (x y);\n";
+    else dom << "min (0 " << -6 * k.dp << ");\nmax (" << k.width << " " << 2 * k.waterHeight << ");\nperiodic (x);\n";
+    c.write("constant/domain", dom.str());
+    c.write("constant/soilProperties", header("soilProperties") + "model " + k.model + ";\nadaptiveSmoothing yes;\nskeleton elastoplastic;\n"
+                                           "constitutiveLaw { " + k.law + " }\nmobileSoil { " + k.mobileSoil + " }\n");
+}
+
+RunResult run(const TempDir& c, bool fill = true) {
+    const std::string cmd = "cd '" + c.str() + "' && " + (fill ? "'" SPH_BIN_DIR "/sphFill' > log.fill 2>&1 && " : std::string()) +
+                            "env " + defaultThreads() + " '" SPH_BIN_DIR "/soilWaterSph' > log 2>&1";
+    const int status = std::system(cmd.c_str());
+    RunResult r;
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.output = fs::exists(c / "log") ? c.read("log") : c.read("log.fill");
+    return r;
+}
+
+template <Phase P>
+ParticleSet<2> phaseAt(const TempDir& c, const std::string& time, const char* name) {
+    ParticleSet<2> s(P);
+    readParticleFile<2>((c / time / name).string(), s);
+    return s;
+}
+ParticleSet<2> soilAt(const TempDir& c, const std::string& t) { return phaseAt<Phase::solid>(c, t, "solid"); }
+ParticleSet<2> liquidAt(const TempDir& c, const std::string& t) { return phaseAt<Phase::liquid>(c, t, "liquid"); }
+
+Vec<2> momentum(const ParticleSet<2>& a, const ParticleSet<2>& b) {
+    Vec<2> P = Vec<2>::Zero();
+    for (const auto* s : {&a, &b})
+        for (std::size_t i = 0; i < s->size(); ++i) P += s->m[i] * s->v[i];
+    return P;
+}
+Real totalMass(const ParticleSet<2>& a, const ParticleSet<2>& b) {
+    Real M = 0;
+    for (const auto* s : {&a, &b})
+        for (Real m : s->m) M += m;
+    return M;
+}
+Vec<2> meanVelocity(const ParticleSet<2>& s) {
+    Vec<2> v = Vec<2>::Zero();
+    for (const auto& vi : s.v) v += vi;
+    return v / Real(s.size());
+}
+
+}  // namespace
+
+TEST_CASE("water in a moving soil: the drag conserves momentum and relaxes the phases at beta (1 + mu)", "[soil][coupled][physics]") {
+    // A uniform mixture, periodic both ways: water streaming through a soil at
+    // rest. Pressure and stress stay uniform, so only the drag acts between the
+    // phases: u = v_L - v_S decays as exp(-beta (1 + mu) t), beta = n g/K,
+    // mu = n rho_w/((1 - n) rho_s), while the total momentum is m g t away from its start.
+    struct Sand { Real n, K, t; };
+    // Second: the water outweighs the soil (mu = 1.51) and beta dt is about 7.
+    for (const Sand sand : {Sand{0.4, 0.1, 0.02}, Sand{0.8, 1e-4, 0.005}}) {
+        DYNAMIC_SECTION("n " << sand.n << ", K " << sand.K) {
+            TempDir c("coupledDrag");
+            CoupledCase k;
+            k.periodicY = true;
+            k.soilHeight = k.waterHeight = 0.02;
+            k.n = sand.n;
+            k.K = sand.K;
+            k.waterVelocity = "(0.01 0.002)";
+            k.mobileSoil = "initialStress zero;";
+            k.law = "type linearElastic; E 1e5; nu 0.3;";
+            k.endTime = sand.t;
+            k.writeInterval = sand.t / 2;
+            writeCoupledCase(c, k);
+            const auto r = run(c);
+            INFO(r.output);
+            REQUIRE(r.exitCode == 0);
+            const auto L0 = liquidAt(c, "0"), S0 = soilAt(c, "0");
+            const Vec<2> P0 = momentum(L0, S0), u0 = meanVelocity(L0) - meanVelocity(S0);
+            const Real M = totalMass(L0, S0);
+            const Real beta = sand.n * g0 / sand.K, mu = sand.n * rhoW / ((1 - sand.n) * rhoS);
+            for (const Real t : {sand.t / 2, sand.t}) {
+                std::ostringstream name;
+                name << t;
+                const auto L = liquidAt(c, name.str()), S = soilAt(c, name.str());
+                const Vec<2> P = momentum(L, S);
+                INFO("t " << t << ", P " << P.transpose() << ", P0 " << P0.transpose());
+                CHECK(std::abs(P[0] - P0[0]) < 1e-12 * std::abs(P0[0]));
+                CHECK(std::abs(P[1] - (P0[1] - M * g0 * t)) < 1e-12 * M * g0 * t);
+                const Vec<2> u = meanVelocity(L) - meanVelocity(S);
+                const Real decay = std::exp(-beta * (1 + mu) * t);
+                if (decay > 1e-6) {
+                    CHECK(u[0] / u0[0] == Approx(decay).epsilon(0.01));
+                    CHECK(u[1] / u0[1] == Approx(decay).epsilon(0.01));
+                } else {
+                    CHECK(u.norm() < 1e-6 * u0.norm());  // relaxed, not oscillating
+                }
+                for (std::size_t i = 0; i < L.size(); ++i) CHECK((L.v[i] - L.v[0]).norm() < 1e-12);  // still uniform
+            }
+        }
+    }
+}
+
+TEST_CASE("water in a moving soil: a saturated layer carries its buoyant weight", "[soil][coupled][physics]") {
+    // From zero stress, damped: sigma'_v = (1 - n)(rho_s - rho_w) g z, the
+    // lateral stress K0 sigma'_v, the pore water hydrostatic. Without the pore
+    // pressure's force on the soil the layer would carry its dry weight,
+    // (1 - n) rho_s g z, 61 % more. The top rows carry a few Pa more, from the liquid's transition zone at the soil
+    // surface, less at finer dp (n 0.3: 3.5 Pa at dp 2 mm, 1.2 Pa at 1 mm),
+    // so rows deeper than 8 dp are checked, at dp 1 mm.
+    for (const Real n : {0.3, 0.5}) {
+        DYNAMIC_SECTION("n " << n) {
+            TempDir c("coupledBuoyancy");
+            CoupledCase k;
+            k.n = n;
+            k.dp = 0.001;
+            k.width = 0.01;
+            k.soilHeight = 0.02;
+            k.waterHeight = 0.03;
+            k.endTime = 0.05;
+            writeCoupledCase(c, k);
+            const auto r = run(c);
+            INFO(r.output);
+            REQUIRE(r.exitCode == 0);
+            std::ostringstream name;
+            name << k.endTime;
+            auto S = soilAt(c, name.str()), L = liquidAt(c, name.str());
+            const auto& sxx = S.field("stressXX");
+            const auto& syy = S.field("stressYY");
+            const auto& nS = S.field("porosity");
+            int checked = 0;
+            for (std::size_t i = 0; i < S.size(); ++i) {
+                const Real z = k.soilHeight - S.x[i][1];
+                CHECK(nS[i] == Approx(n).margin(0.002));
+                if (z < 8 * k.dp) continue;  // the surface rows carry a few Pa more
+                INFO("depth " << z);
+                CHECK(-syy[i] == Approx((1 - n) * (rhoS - rhoW) * g0 * z).epsilon(0.02));
+                CHECK(sxx[i] / syy[i] == Approx(0.3 / 0.7).epsilon(0.02));
+                ++checked;
+            }
+            CHECK(checked > 80);
+            Real top = 0;
+            for (const auto& x : L.x) top = std::max(top, x[1]);
+            top += k.dp / 2;
+            for (std::size_t i = 0; i < L.size(); ++i) {
+                if (L.x[i][1] > k.soilHeight - 4 * k.dp) continue;  // the soil surface's transition zone
+                INFO("liquid at y " << L.x[i][1]);
+                CHECK(L.p[i] == Approx(rhoW * g0 * (top - L.x[i][1])).epsilon(0.02));
+            }
+        }
+    }
+}
+
+TEST_CASE("water in a moving soil: a restart equals an uninterrupted run", "[soil][coupled][restart]") {
+    CoupledCase k;
+    k.endTime = 0.01;
+    k.writeInterval = 0.005;
+    k.mobileSoil = "initialStress geostatic;";
+    TempDir whole("coupledWhole"), parts("coupledParts");
+    writeCoupledCase(whole, k);
+    REQUIRE(run(whole).exitCode == 0);
+    k.endTime = 0.005;
+    writeCoupledCase(parts, k);
+    REQUIRE(run(parts).exitCode == 0);
+    k.endTime = 0.01;
+    writeCoupledCase(parts, k);
+    const auto r = run(parts, false);
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    CHECK_THAT(r.output, Contains("(restart)"));
+    CHECK(parts.read("0.01/solid") == whole.read("0.01/solid"));
+    CHECK(parts.read("0.01/liquid") == whole.read("0.01/liquid"));
+}
+
+TEST_CASE("water in a moving soil: what it cannot run is refused, naming the file and the entry", "[soil][coupled][input]") {
+    SECTION("the previous model: its EOS does not read the moving porosity") {
+        TempDir c("coupledPrevious");
+        CoupledCase k;
+        k.model = "previous";
+        writeCoupledCase(c, k);
+        const auto r = run(c);
+        CHECK(r.exitCode != 0);
+        CHECK_THAT(r.output, Contains("soilProperties") && Contains("model improved"));
+    }
+    SECTION("an outflow buffer") {
+        TempDir c("coupledBuffer");
+        CoupledCase k;
+        writeCoupledCase(c, k);
+        c.write("constant/domain", c.read("constant/domain") + "outflow (ymin);\noutflowBuffer 0.006;\n");
+        const auto r = run(c);
+        CHECK(r.exitCode != 0);
+        CHECK_THAT(r.output, Contains("domain") && Contains("moving soil"));
+    }
+}
