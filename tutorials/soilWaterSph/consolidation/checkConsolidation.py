@@ -15,16 +15,23 @@ The water is compressible in the model (bulk modulus K_w = rho0 c0^2), so the
 storage is m_v + n/K_w (m_v = 1/E_oed) and c_v = K/(gamma_w (m_v + n/K_w)),
 B = m_v/(m_v + n/K_w) (Biot's one-dimensional form; 0.967 here).
 
+The settlement s = m_v (gamma' H^2/2 - int u dzeta), so s/s_inf = 1 - int u
+dzeta/(gamma' H^2/2) =: U, the degree of consolidation (1 - B at t = 0+).
+
 For each resolution H/dp given on the command line (cases dp<N>), from the
 probes' pressures (excess: minus rho_w g times the depth below the initial
-water surface): the largest error over 0.1 <= t <= 0.4 s (after the start's
-wave) at each probe, over u0 at the floor, and c_v from the decay of the
-deepest probe over 0.2 <= t <= 0.4 s (its first mode), against the same fit
-of the series. Writes consolidation.png; exits 1 when a target is missed at
-the finest resolution: error within 5 % of u0(H), c_v within 10 %.
+water surface): the error at T = 0.05, 0.2, 0.5 and 1 (the largest over the
+probes, over u0 at the floor), the largest over 0.1 <= t <= 0.48 s (after
+the start's wave) at each probe, c_v from the decay of the deepest probe
+over 0.2 <= t <= 0.48 s (its first mode) against the same fit of the series,
+and the settlement of the soil surface (the top row's mean height in the
+time folders) as U against the series'. Writes consolidation.png; exits 1
+when a target is missed at the finest resolution: error within 5 % of u0(H)
+for t >= 0.1 s, c_v within 10 %.
 """
 import glob
 import os
+import re
 import sys
 
 import numpy as np
@@ -54,6 +61,44 @@ def terzaghi(zeta, t, modes=200):
     return u
 
 
+def degree(t, modes=200):
+    """U(T) = 1 - int_0^H u dzeta / (gamma' H^2/2)."""
+    T = CV * np.asarray(t) / H ** 2
+    integral = 0.0
+    for m in range(modes):
+        M = (2 * m + 1) * np.pi / 2
+        integral = integral + 2 * B * GAMMA_B * H ** 2 * (-1) ** m / M ** 3 * np.exp(-M ** 2 * T)
+    return 1 - integral / (GAMMA_B * H ** 2 / 2)
+
+
+def read_particles(path):
+    text = open(path).read()
+    header, data = text.split("\ndata\n", 1)
+    if "format      binary" in header:
+        sys.exit("set writeFormat ascii for this check")
+    fields = re.search(r"fields\s*\(([^)]*)\)", header).group(1).split()
+    table = np.loadtxt(data.splitlines())
+    k = 0
+    for f in fields:
+        name, kind = f.split(":")
+        if name == "position":
+            return table[:, k:k + 2]
+        k += 2 if kind == "vector" else 1
+    sys.exit(f"{path} has no positions")
+
+
+def settlement(case, dp):
+    """U = s/s_inf from the soil surface's height (its top row's mean) in each time folder."""
+    times = sorted((d for d in os.listdir(case) if re.fullmatch(r"[0-9.e+-]+", d)), key=float)
+    out = []
+    for name in times:
+        y = read_particles(os.path.join(case, name, "solid"))[:, 1]
+        out.append((float(name), y[y > y.max() - dp / 2].mean()))
+    t, top = np.array(out).T
+    s_inf = MV * GAMMA_B * H ** 2 / 2
+    return t, (top[0] - top) / s_inf
+
+
 def probes(case):
     files = sorted(glob.glob(os.path.join(case, "postProcessing", "porePressure", "*", "*.dat")))
     if not files:
@@ -66,7 +111,7 @@ def probes(case):
 
 def decay_cv(t, u):
     """c_v from the first mode's decay, ln u = a - (pi^2 c_v/(4 H^2)) t."""
-    m = (t >= 0.2) & (t <= 0.4) & (u > 0)
+    m = (t >= 0.2) & (t <= 0.48) & (u > 0)
     rate = -np.polyfit(t[m], np.log(u[m]), 1)[0]
     return rate * 4 * H ** 2 / np.pi ** 2
 
@@ -74,23 +119,32 @@ def decay_cv(t, u):
 def main(resolutions):
     print("# One-dimensional consolidation (Terzaghi), H = 0.05 m, n 0.4, K 4e-4 m/s, E_oed 134.6 kPa")
     print(f"# B = {B:.4f}, c_v = {CV:.4e} m^2/s, H^2/c_v = {H * H / CV:.3f} s, u0 at the floor = {U0:.1f} Pa")
-    print("# H/dp  probe depths [m]: max |u - u_Terzaghi|/u0(H) over 0.1 <= t <= 0.4 s  ...  c_v(sim)/c_v(series fit) - 1")
+    print("# H/dp  max over the probes of |u - u_Terzaghi|/u0(H) at T = 0.05 / 0.2 / 0.5 / 1  |  max over 0.1 <= t <= 0.48 s "
+          "at each probe depth [m]  |  c_v(sim)/c_v(series fit) - 1  |  max |U - U_Terzaghi| of the settlement")
     results = {}
     for n in resolutions:
-        t, u = probes(f"dp{n}")
-        w = (t >= 0.1) & (t <= 0.4)
-        errs = []
-        for k, y in enumerate(PROBE_Y):
-            ua = terzaghi(H - y, t[w])
-            errs.append(np.max(np.abs(u[w, k] - ua)) / U0)
+        case = f"dp{n}"
+        t, u = probes(case)
+        at = []
+        for T in (0.05, 0.2, 0.5, 1.0):
+            i = int(np.argmin(np.abs(CV * t / H ** 2 - T)))
+            at.append(max(abs(u[i, k] - terzaghi(H - y, t[i])) for k, y in enumerate(PROBE_Y)) / U0)
+        w = (t >= 0.1) & (t <= 0.48)
+        errs = [np.max(np.abs(u[w, k] - terzaghi(H - y, t[w]))) / U0 for k, y in enumerate(PROBE_Y)]
         cv_sim = decay_cv(t, u[:, -1])
         cv_ref = decay_cv(t, terzaghi(H - PROBE_Y[-1], t))
-        results[n] = (t, u, errs, cv_sim / cv_ref - 1)
-        print(f"{n:6d}  " + "  ".join(f"{H - y:.4f}: {e:6.3f}" for y, e in zip(PROBE_Y, errs)) + f"   c_v {cv_sim / cv_ref - 1:+.3f}")
+        ts, Us = settlement(case, H / n)
+        Uerr = np.max(np.abs(Us[ts >= 0.1] - degree(ts[ts >= 0.1])))
+        results[n] = (t, u, errs, cv_sim / cv_ref - 1, ts, Us)
+        print(f"{n:6d}  " + " / ".join(f"{e:.3f}" for e in at) + "  |  "
+              + "  ".join(f"{H - y:.4f}: {e:.3f}" for y, e in zip(PROBE_Y, errs))
+              + f"  |  c_v {cv_sim / cv_ref - 1:+.3f}  |  U {Uerr:.3f}")
+        print("#       settlement U(T): " + "  ".join(f"{CV * a / H ** 2:.2f}: {b:.3f}/{degree(a):.3f}" for a, b in zip(ts[1::3], Us[1::3])))
     plot(results)
     finest = results[max(resolutions)]
     ok = max(finest[2]) <= ERR_TARGET and abs(finest[3]) <= CV_TARGET
-    print(f"# targets at H/dp {max(resolutions)}: error <= {ERR_TARGET} u0(H), |c_v error| <= {CV_TARGET}: {'MET' if ok else 'MISSED'}")
+    print(f"# targets at H/dp {max(resolutions)}: error <= {ERR_TARGET} u0(H) for t >= 0.1 s, |c_v error| <= {CV_TARGET}: "
+          f"{'MET' if ok else 'MISSED'}")
     return 0 if ok else 1
 
 
@@ -102,23 +156,32 @@ def plot(results):
     except ImportError:
         print("# matplotlib not found: no consolidation.png")
         return
-    fig, ax = plt.subplots(figsize=(7, 4.5))
-    tt = np.linspace(0.002, 0.4, 200)
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.5))
+    tt = np.linspace(0.002, 0.48, 240)
     colours = ["C0", "C1", "C2", "C3"]
     for k, y in enumerate(PROBE_Y):
         ax.plot(CV * tt / H ** 2, terzaghi(H - y, tt) / U0, "-", color=colours[k], lw=1.2,
                 label=f"Terzaghi, depth {H - y:.4f} m")
     styles = {0: ":", 1: "--"}
-    for i, (n, (t, u, _, _)) in enumerate(sorted(results.items())):
+    for i, (n, (t, u, _, _, _, _)) in enumerate(sorted(results.items())):
         for k in range(len(PROBE_Y)):
             ax.plot(CV * t / H ** 2, u[:, k] / U0, styles.get(i, "-."), color=colours[k], lw=1,
                     label=f"SPH H/dp {n}" if k == 0 else None)
     ax.set_xlabel("T = c_v t / H^2")
     ax.set_ylabel("excess pore pressure u / u0(H)")
-    ax.set_xlim(0, CV * 0.4 / H ** 2)
+    ax.set_xlim(0, CV * 0.48 / H ** 2)
     ax.set_ylim(-0.2, 1.4)
     ax.legend(fontsize=7, ncol=2)
-    ax.set_title("Consolidation of a saturated layer under its buoyant weight")
+    ax.set_title("Excess pore pressure")
+    bx.plot(CV * tt / H ** 2, degree(tt), "k-", lw=1.2, label="Terzaghi U(T)")
+    for i, (n, (_, _, _, _, ts, Us)) in enumerate(sorted(results.items())):
+        bx.plot(CV * ts / H ** 2, Us, "o" if i else "s", ms=4, mfc="none", label=f"SPH H/dp {n}: settlement / s_inf")
+    bx.set_xlabel("T = c_v t / H^2")
+    bx.set_ylabel("degree of consolidation U")
+    bx.set_xlim(0, CV * 0.48 / H ** 2)
+    bx.set_ylim(0, 1.2)
+    bx.legend(fontsize=8)
+    bx.set_title("Settlement of the soil surface")
     fig.tight_layout()
     fig.savefig("consolidation.png", dpi=120)
 
