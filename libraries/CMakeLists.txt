@@ -18,6 +18,7 @@ add_library(sphCore SHARED
     sph/solver/CaseRunner.cpp
     sph/solver/LiquidSolver.cpp
     sph/soil/DragLaw.cpp
+    sph/soil/ConductivityLaw.cpp
     sph/soil/ConstitutiveLaw.cpp
     sph/soil/GreenAmpt.cpp
     sph/soil/PermeabilityLaw.cpp
@@ -37,6 +38,7 @@ file(GLOB SPH_REGISTERED_TYPES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/sph/functionObjects/types/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/sph/liquid/equationsOfState/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/sph/walls/wallMotions/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/sph/soil/conductivityLaws/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/sph/soil/constitutiveLaws/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/sph/soil/dragLaws/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/sph/soil/permeabilityLaws/*.cpp

@@ -1,6 +1,7 @@
 #pragma once
 // constant/soilProperties: which of the paper's modifications a case uses.
 #include "sph/core/Types.hpp"
+#include "sph/soil/ConductivityLaw.hpp"
 #include "sph/soil/DragLaw.hpp"
 #include "sph/soil/UnsaturatedSoil.hpp"
 
@@ -25,6 +26,8 @@ struct SoilProperties {
     // Seepage drag law, `drag { type ...; }`; never null after read(): darcy unless the case names one.
     std::shared_ptr<const DragLaw> drag;
     bool nonlinearDrag() const { return drag && !drag->linear(); }
+    // K against porosity, `conductivity { type ...; }`; never null after read(): constant (as filled) by default.
+    std::shared_ptr<const ConductivityLaw> conductivity;
 
     static SoilProperties read(const Dictionary& d);
     std::string summary() const;

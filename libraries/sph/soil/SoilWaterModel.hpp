@@ -204,10 +204,13 @@ private:
         const auto& n = S.extra.at("porosity");
         const auto& rs = S.extra.at("soilDensity");
         const auto& Kc = S.extra.at("conductivity");
+        conductivity_.resize(S.size());
+        if (sp_.conductivity) sp_.conductivity->conductivities(n.data(), Kc.data(), conductivity_.data(), S.size());  // K(n)
+        else conductivity_.assign(Kc.begin(), Kc.end());
         for (std::size_t j = 0; j < S.size(); ++j) {
             sc_.trueVolume[j] = S.m[j] / rs[j];
             sc_.bulkVolume[j] = sc_.trueVolume[j] / (1 - n[j]);
-            sc_.gOverK[j] = g_.norm() / Kc[j];
+            sc_.gOverK[j] = g_.norm() / conductivity_[j];
         }
     }
 
@@ -559,6 +562,7 @@ private:
     CrossList<D> liqSolid_, liqWall_;  // fixed neighbours of the liquid (updateFixedNeighbours)
     CrossList<D> solidLiq_;            // a moving soil's liquid neighbours
     soil::DragExchange<D> exchange_;   // a moving soil's drag impulses
+    std::vector<Real> conductivity_;   // the soil's K now (the conductivity law's)
     std::vector<Vec<D>> pressureAcc_;  // a moving soil's pore force reads the liquid's pressure acceleration
     bool mobile_ = false;
     bool restartH_ = false;            // the first neighbourhood of a restart reads h from the time folder
