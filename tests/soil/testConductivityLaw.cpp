@@ -80,13 +80,10 @@ TEST_CASE("conductivity law: the solver's drag rate reads K(n)", "[soil][conduct
     c.write("constant/liquidProperties", liquidProperties(1000, 1e-3, 20));
     c.write("constant/domain", header("domain") + "min (0 -0.012);\nmax (0.02 0.1);\nperiodic (x);\n");
     c.write("constant/soilProperties", header("soilProperties") + "conductivity { type KozenyCarman; n0 0.4; K0 1e-3; }\n");
-    const std::string cmd = "cd '" + c.str() + "' && '" SPH_BIN_DIR "/sphFill' > log.fill 2>&1 && env " + defaultThreads() +
-                            " '" SPH_BIN_DIR "/soilWaterSph' > log 2>&1";
-    const int status = std::system(cmd.c_str());
-    INFO(c.read("log"));
-    REQUIRE(WIFEXITED(status));
-    REQUIRE(WEXITSTATUS(status) == 0);
-    CHECK_THAT(c.read("log"), Contains("Kozeny-Carman"));
+    const auto r = runSoilWaterSph(c.str());
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    CHECK_THAT(r.output, Contains("Kozeny-Carman"));
     ParticleSet<2> L(Phase::liquid);
     readParticleFile<2>((c / "0.0001" / "liquid").string(), L);
     const auto& rate = L.field("dragRate");

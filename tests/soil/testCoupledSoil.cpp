@@ -62,15 +62,7 @@ void writeCoupledCase(const TempDir& c, const CoupledCase& k) {
                                            "constitutiveLaw { " + k.law + " }\nmobileSoil { " + k.mobileSoil + " }\n");
 }
 
-RunResult run(const TempDir& c, bool fill = true) {
-    const std::string cmd = "cd '" + c.str() + "' && " + (fill ? "'" SPH_BIN_DIR "/sphFill' > log.fill 2>&1 && " : std::string()) +
-                            "env " + defaultThreads() + " '" SPH_BIN_DIR "/soilWaterSph' > log 2>&1";
-    const int status = std::system(cmd.c_str());
-    RunResult r;
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.output = fs::exists(c / "log") ? c.read("log") : c.read("log.fill");
-    return r;
-}
+RunResult run(const TempDir& c, bool fill = true) { return runSoilWaterSph(c.str(), fill); }
 
 template <Phase P>
 ParticleSet<2> phaseAt(const TempDir& c, const std::string& time, const char* name) {

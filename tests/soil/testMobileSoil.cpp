@@ -58,15 +58,7 @@ void writeLayerCase(const TempDir& c, const LayerCase& k) {
                                            " }\nmobileSoil { " + k.mobileSoil + " }\n");
 }
 
-RunResult run(const TempDir& c, bool fill = true) {
-    const std::string cmd = "cd '" + c.str() + "' && " + (fill ? "'" SPH_BIN_DIR "/sphFill' > log.fill 2>&1 && " : std::string()) +
-                            "env " + defaultThreads() + " '" SPH_BIN_DIR "/soilWaterSph' > log 2>&1";
-    const int status = std::system(cmd.c_str());
-    RunResult r;
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.output = fs::exists(c / "log") ? c.read("log") : c.read("log.fill");
-    return r;
-}
+RunResult run(const TempDir& c, bool fill = true) { return runSoilWaterSph(c.str(), fill); }
 
 ParticleSet<2> soilAt(const TempDir& c, const std::string& time) {
     ParticleSet<2> s(Phase::solid);
