@@ -27,7 +27,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BIN = os.path.join(ROOT, "build", "bin")
 WORK = os.path.join(ROOT, "build", "benchmarkRuns")
 OUT = os.path.join(ROOT, "docs", "benchmarks")
-COMPUTE = ("integration", "neighbour search", "density", "walls", "forces", "porosity and drag")
+COMPUTE = ("integration", "neighbour search", "density", "walls", "forces", "porosity and drag",
+           "coupled kick", "liquid", "soil", "stress")  # the last four: a moving soil's phases
 
 
 def run(cmd, cwd=None, threads=2):
@@ -135,6 +136,17 @@ def main(full):
     r = best_of(noSoil, 2, "soilWaterSph")
     rows.append(dict(benchmark="same liquid without soil", dim=2, threads=2, **r))
     print(rows[-1], flush=True)
+    # The same layer with a moving skeleton coupled with the water (issue 13): its
+    # step is set by the soil's P-wave (E 1e7: about a third of the liquid's), so
+    # it runs a shorter time; the comparison is the cost per step.
+    mobile = prepare("soilLayerMobile", os.path.join(ROOT, "tutorials/soilWaterSph/saturatedSoil"),
+                     soilEdits + [("system/controlDict", "endTime", "0.02"), ("system/controlDict", "writeInterval", "0.02"),
+                                  ("constant/soilProperties", "skeleton", "elastoplastic"),
+                                  ("constant/soilProperties", "constitutiveLaw", "{ type DruckerPrager; E 1e7; nu 0.3; phi 30; c 0; }"),
+                                  ("constant/soilProperties", "mobileSoil", "{ initialStress geostatic; }")])
+    r = best_of(mobile, 2, "soilWaterSph")
+    rows.append(dict(benchmark="saturated soil layer (moving skeleton)", dim=2, threads=2, **r))
+    print(rows[-1], flush=True)
     # The mixer's moving walls (issue 14): the stirred tank's rotating paddle
     # against a dam break of about the same liquid particle count.
     mixer = prepare("stirredTank", os.path.join(ROOT, "tutorials/liquidSph/stirredTank"),
@@ -203,6 +215,11 @@ def report(rows):
     if ws and ns:
         cost = lambda r: r["compute_s"] / r["steps"]
         lines.append(f"- Fixed soil skeleton: {100 * (cost(ws) / cost(ns) - 1):+.0f} % time per step against the same liquid without soil (target at most +30 %).")
+    ms = get("saturated soil layer (moving skeleton)", 2)
+    if ms and ws:
+        cost = lambda r: r["compute_s"] / r["steps"]
+        lines.append(f"- Moving soil skeleton coupled with the water: {cost(ms) / cost(ws):.2f}x the time per step of the same layer with "
+                     f"skeleton fixed (target at most 2x).")
     mx, db = get("stirred tank 2D (rotating paddle)", 2), get("dam break 2D, the stirred tank's particle count", 2)
     if mx and db:
         lines.append(f"- Stirred tank (a rotating paddle, {mx['particles']:,} liquid particles): {100 * mx['particle_steps_per_s'] / db['particle_steps_per_s']:.0f} % "

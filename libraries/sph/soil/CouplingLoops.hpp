@@ -45,11 +45,12 @@ void dragKick(ParticleSet<D>& L, const LiquidWork<D>& w, const std::vector<Real>
         ex.weight[i] = 0;
         if (skip(i)) continue;
         const Real hs = ex.hs[i], r2max = K::supportFactor * K::supportFactor * hs * hs;
+        const K kernel(hs);  // one h for all of i's soil pairs
         Real ws = 0, ms = 0;
         Vec<D> vS = Vec<D>::Zero(), aS = Vec<D>::Zero();
         liqSolid.forEach(i, L.x, S.x, [&](std::uint32_t j, const Vec<D>&, Real r2) {
             if (r2 >= r2max) return;
-            const Real W = K::W(std::sqrt(r2), hs);
+            const Real W = kernel.W(std::sqrt(r2));
             const Real wij = sc.bulkVolume[j] * sc.gOverK[j] * W;
             ws += wij;
             ms += S.m[j] * W;

@@ -315,17 +315,11 @@ private:
         if (mobile_) soilNeighbours(p);
     }
 
-    // A moving soil's liquid neighbours (each liquid particle's soil width h_s),
-    // for the drag reaction and the pore pressure on the soil.
+    // A moving soil: each liquid particle's soil width h_s, which the drag
+    // exchange and the pore pressure on the soil read (the list is updateFixedNeighbours').
     void soilNeighbours(const Particles<D>& p) {
-        const auto& L = p.liquid;
-        exchange_.resize(L.size());
-        Real hsMax = 0;
-        for (std::size_t i = 0; i < L.size(); ++i) {
-            exchange_.hs[i] = sp_.porosityCorrection ? w_.h[i] : Real(0.5) * (w_.h[i] + h0_);
-            hsMax = std::max(hsMax, exchange_.hs[i]);
-        }
-        solidLiq_.build(p.solid.x, L.x, liqCells_, K::supportFactor * hsMax);
+        exchange_.resize(p.liquid.size());
+        for (std::size_t i = 0; i < p.liquid.size(); ++i) exchange_.hs[i] = soilWidth(i);
     }
 
     // The outflow buffer (constant/domain outflowBuffer): the liquid within it
@@ -439,7 +433,7 @@ private:
             // continuity, forces); each pair still checks its own (h_i + h_j)/2.
             const Real hm = hMax_;
             liqList_.update(L.x, [&](std::size_t i) { return K::supportFactor * Real(0.5) * (w_.h[i] + hm); }, renumber || !reorder);
-            updateFixedNeighbours(p, !reorder);
+            updateFixedNeighbours(p, !reorder || (mobile_ && renumber));  // a moving soil is renumbered with the liquid
         }
     }
 
@@ -453,11 +447,13 @@ private:
         const auto& L = p.liquid;
         const long N = static_cast<long>(L.size());
         const Real skin = s_.neighbourSkin * K::supportFactor * h0_;
-        bool rebuild = force || mobile_ || fixedX0_.size() != L.size();
+        bool rebuild = force || fixedX0_.size() != L.size() || (mobile_ && solidX0_.size() != p.solid.size());
         if (!rebuild) {
             Real m = 0;
 #pragma omp parallel for schedule(static) reduction(max : m)
             for (long i = 0; i < N; ++i) m = std::max(m, (L.x[i] - fixedX0_[i]).norm() + K::supportFactor * std::max(Real(0), w_.h[i] - fixedH0_[i]));
+            // A moving soil: a pair closes by at most both displacements.
+            if (mobile_) m += maxDisplacement(p.solid.x, solidX0_);
             rebuild = m > skin;
         }
         if (!rebuild) return;
@@ -466,8 +462,24 @@ private:
         auto radius = [&](std::size_t i) { return K::supportFactor * w_.h[i] + skin; };
         liqSolid_.build(L.x, p.solid.x, solidCells_, radius);
         liqWall_.build(L.x, p.wall.x, wallCells_, radius);
+        if (mobile_) {
+            // The soil's liquid neighbours within the widest support plus the skin (the pairs check their own h_s).
+            solidX0_ = p.solid.x;
+            Real hsMax = 0;
+            for (std::size_t i = 0; i < L.size(); ++i) hsMax = std::max(hsMax, soilWidth(i));
+            solidLiq_.build(p.solid.x, L.x, liqCells_, K::supportFactor * hsMax + skin);
+        }
         ++fixedBuilds_;
     }
+    static Real maxDisplacement(const std::vector<Vec<D>>& x, const std::vector<Vec<D>>& x0) {
+        Real m = 0;
+        const long N = static_cast<long>(x.size());
+#pragma omp parallel for schedule(static) reduction(max : m)
+        for (long i = 0; i < N; ++i) m = std::max(m, (x[i] - x0[i]).norm());
+        return m;
+    }
+    // The width of liquid particle i's soil sums (porosityAndDrag's h_s).
+    Real soilWidth(std::size_t i) const { return sp_.porosityCorrection ? w_.h[i] : Real(0.5) * (w_.h[i] + h0_); }
 
     void pressures(Particles<D>& p) {
         auto& L = p.liquid;
@@ -568,6 +580,7 @@ private:
     bool restartH_ = false;            // the first neighbourhood of a restart reads h from the time folder
     std::vector<Vec<D>> fixedX0_;
     std::vector<Real> fixedH0_;
+    std::vector<Vec<D>> solidX0_;      // a moving soil's positions at the lists' build
     long fixedBuilds_ = 0;
     VerletList<D> liqList_;
     soil::SolidConstants sc_;
