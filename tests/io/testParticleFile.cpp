@@ -181,3 +181,20 @@ TEST_CASE("particle file: missing file and wrong dimension", "[io]") {
         CHECK_THAT(std::string(e.what()), Contains("dimension"));
     }
 }
+
+TEST_CASE("particle file: an id that is not a whole 64-bit number is refused on its line", "[io]") {
+    // The fuzzer's find: an id of 1.7e19 was converted to a 64-bit integer (undefined behaviour).
+    for (const char* name : {"label-out-of-range.ascii", "label-not-whole.ascii"}) {
+        INFO(name);
+        const std::string f = std::string(SPH_FUZZ_DIR) + "/regressions/particleFile/" + name;
+        ParticleSet<2> r(Phase::solid);
+        try {
+            readParticleFile<2>(f, r);
+            FAIL("read without an error");
+        } catch (const InputError& e) {
+            CHECK(e.file() == f);
+            CHECK(e.line() >= 13);
+            CHECK_THAT(std::string(e.what()), Contains("whole number"));
+        }
+    }
+}

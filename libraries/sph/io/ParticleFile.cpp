@@ -4,6 +4,7 @@
 #include "sph/dictionary/InputError.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -171,6 +172,13 @@ ParticleFileHeader readParticleFile(const std::string& path, ParticleSet<D>& set
                 throw InputError("expected " + std::to_string(N) + " particle rows, found " + std::to_string(i), path, dataLine + int(i));
             const char* s = line.c_str();
             char* end = nullptr;
+            // A label is a whole number a 64-bit integer holds (converting 1.7e19 is undefined behaviour: the fuzzer found it).
+            auto label = [&](double v, int lineNo) {
+                constexpr double lo = -9223372036854775808.0, hi = 9223372036854775808.0;  // -2^63, 2^63
+                if (!(v >= lo && v < hi) || v != std::floor(v))
+                    throw InputError("a label (id) must be a whole number within +-9.2e18, got " + std::to_string(v), path, lineNo);
+                return static_cast<Label>(v);
+            };
             auto num = [&]() {
                 const double v = std::strtod(s, &end);
                 if (end == s) throw InputError("row has too few values or a non-number", path, dataLine + int(i) + 1);
@@ -178,7 +186,7 @@ ParticleFileHeader readParticleFile(const std::string& path, ParticleSet<D>& set
                 return v;
             };
             for (auto& [k, ptr] : cols) {
-                if (k == 'l') (*static_cast<std::vector<Label>*>(ptr))[i] = static_cast<Label>(num());
+                if (k == 'l') (*static_cast<std::vector<Label>*>(ptr))[i] = label(num(), dataLine + int(i) + 1);
                 else if (k == 's') (*static_cast<std::vector<Real>*>(ptr))[i] = num();
                 else { auto& x = (*static_cast<std::vector<Vec<D>>*>(ptr))[i]; for (int dd = 0; dd < D; ++dd) x[dd] = num(); }
             }
