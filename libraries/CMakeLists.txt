@@ -15,6 +15,9 @@ add_library(sphCore SHARED
     sph/io/VtkWriter.cpp
     sph/liquid/EquationOfState.cpp
     sph/liquid/LiquidProperties.cpp
+    sph/seepage/HeadSolver.cpp
+    sph/seepage/SeepageControls.cpp
+    sph/seepage/SeepageSolver.cpp
     sph/solver/CaseRunner.cpp
     sph/solver/LiquidSolver.cpp
     sph/soil/DragLaw.cpp

@@ -348,6 +348,7 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
             const double wall = std::chrono::duration<double>(clock::now() - wallStart).count();
             std::cout << "Time = " << tc.timeName(t) << "\n"
                       << "deltaT = " << dt << "  (limited by " << (tc.adjustTimeStep ? lim.limiter : "fixed deltaT") << ")  step " << index << "\n"
+                      << (model->stepLog().empty() ? "" : model->stepLog() + "\n")
                       << "ExecutionTime = " << std::fixed << std::setprecision(2) << double(std::clock() - cpuStart) / CLOCKS_PER_SEC
                       << " s  ClockTime = " << wall << " s\n" << std::defaultfloat << "\n";
         }

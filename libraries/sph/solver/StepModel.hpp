@@ -134,6 +134,8 @@ public:
     virtual const Box<D>& domain() const = 0;
     // Lines for the end-of-run report (e.g. how often the neighbour list was built).
     virtual std::string statistics() const { return {}; }
+    // A line for each logged step (an implicit model's linear solve); empty for none.
+    virtual std::string stepLog() const { return {}; }
     // How many particles the model integrates (the particle-steps it reports): the liquid's unless it moves others.
     virtual std::size_t integrated(const Particles<D>& p) const { return p.liquid.size(); }
 
