@@ -15,8 +15,8 @@
 // saturated pore water keeps its distribution (theta = n does not change in a
 // fixed saturated skeleton): its particles are the nodes of the solve and carry
 // the pore velocity q/n as a field, and the pond water that enters the soil
-// leaves it at the outflow, removed and counted (or, with constantLevel, put
-// back on top of its pond). The step is set by the pond's motion, maxCo h/|v|.
+// leaves it at the outflow, removed and counted (constantLevel: the pond is a
+// reservoir held at its level). The step is set by the pond's motion, maxCo h/|v|.
 #include "sph/seepage/HeadSolver.hpp"
 #include "sph/seepage/SeepageGeometry.hpp"
 #include "sph/solver/Schemes.hpp"
@@ -58,12 +58,12 @@ public:
           << " pond(s), level";
         for (std::size_t k = 0; k < std::min<std::size_t>(level.size(), 4); ++k) o << ' ' << level[k];
         o << (level.size() > 4 ? " ... m" : " m");
+        for (const Real q : geo_.outletFluxes()) o << "\nOutlet: mean seepage velocity out q = " << q << " m/s";
         return o.str();
     }
     std::string statistics() const override {
         std::ostringstream o;
-        o << "Pond water into the soil: " << absorbed_ << " particles (" << (c_.constantLevel ? "returned to the pond's top"
-                                                                                              : "let out at the outflow") << ")\n"
+        o << "Pond water into the soil (let out at the outflow): " << absorbed_ << " particles\n"
           << "Head solves: " << solves_ << ", conjugate-gradient iterations " << iterations_ << " (mean "
           << (solves_ ? double(iterations_) / double(solves_) : 0.0) << ", max " << maxIterations_ << ")\n";
         return o.str();
@@ -83,8 +83,11 @@ public:
         }
         // A restart keeps the written head and velocity: re-solving from the
         // converged head would move it by the solver's tolerance, and the run
-        // would no longer equal an uninterrupted one.
-        solve(p, /*keepState=*/!freshStart && L.hasField("head"));
+        // would no longer equal an uninterrupted one. A fresh start solves
+        // until the outlet's pressure gradient, which its images read from the
+        // last head, has settled (each pass moves it by about delta/L).
+        if (!freshStart) return solve(p, /*keepState=*/true);
+        for (int pass = 0; pass < startPasses; ++pass) solve(p, false);
     }
 
     // The pond water sets the step (the pore water does not move).
@@ -94,7 +97,7 @@ public:
         const auto& pond = L.extra.at("pondWater");
         Real rate = 0;  // max |v_i| / h_i
         for (std::size_t i = 0; i < L.size(); ++i)
-            if (pond[i] != 0) rate = std::max(rate, L.v[i].norm() / h[i]);
+            if (pond[i] != 0 && !c_.constantLevel) rate = std::max(rate, L.v[i].norm() / h[i]);
         return {rate > 0 ? maxCo_ / rate : Real(1e300), "advective"};
     }
 
@@ -107,7 +110,7 @@ public:
             long outside = 0, bad = 0;
 #pragma omp parallel for schedule(static) reduction(+ : outside, bad)
             for (long i = 0; i < N; ++i) {
-                if (pond[i] == 0) continue;
+                if (pond[i] == 0 || c_.constantLevel) continue;
                 L.x[i] += dt * L.v[i];
                 box_.wrap(L.x[i]);
                 if (!L.x[i].allFinite() || !L.v[i].allFinite()) ++bad;
@@ -126,41 +129,21 @@ public:
 
     void setMaxCo(Real c) { maxCo_ = c; }
 
+    static constexpr int startPasses = 4;
+
 private:
     Real height(const Vec<D>& x) const { return up_.dot(x); }
 
     // Pond water that has entered the soil (more than half its support soil)
     // joins the saturated pore water, so the same volume leaves at the outflow:
-    // it is removed and counted as outflow. With constantLevel it goes back on
-    // top of its column of the pond instead (a constant-head reservoir).
+    // it is removed and counted as outflow.
     void intoSoil(ParticleSet<D>& L, StepReport<D>& rep) {
         const auto& pond = L.field("pondWater");
         std::vector<char> entered(L.size(), 0);
         std::size_t count = 0;
         for (std::size_t i = 0; i < L.size(); ++i) count += entered[i] = pond[i] != 0 && geo_.inSoil(i, L);
+        if (count) L.erase(entered);
         absorbed_ += count;
-        if (!count) return;
-        if (!c_.constantLevel) {
-            L.erase(entered);
-            rep.outflow += count;
-            return;
-        }
-        // Above the highest pond particle within half a particle across (the column's top).
-        const auto& V = geo_.volume();
-        for (std::size_t i = 0; i < L.size(); ++i) {
-            if (!entered[i]) continue;
-            const Real half = Real(0.5) * std::pow(V[i], Real(1) / D);
-            Real top = height(L.x[i]);
-            for (std::size_t j = 0; j < L.size(); ++j) {
-                if (pond[j] == 0 || entered[j]) continue;
-                Vec<D> d = L.x[j] - L.x[i];
-                d -= up_.dot(d) * up_;
-                for (int k = 0; k < D; ++k)
-                    if (box_.periodic[k]) d[k] -= (box_.hi[k] - box_.lo[k]) * std::round(d[k] / (box_.hi[k] - box_.lo[k]));
-                if (d.norm() < half) top = std::max(top, height(L.x[j]));
-            }
-            L.x[i] += (top + 2 * half - height(L.x[i])) * up_;
-        }
         rep.outflow += count;
     }
 
@@ -241,7 +224,7 @@ private:
         velocities(p);
     }
 
-    // v = q/n with q_i = -M_i^-1 sum_j V_j K_ij (H_j - H_i) grad W_ij over the pairs and
+    // v = q/n (pore water; pond water: q) with q_i = -M_i^-1 sum_j V_j K_ij (H_j - H_i) grad W_ij over the pairs and
     // the mirror images (exact for a linear head). The buffer's water is out of the
     // solve (the outflow plane's images stand in for it) and shows no velocity.
     void velocities(Particles<D>& p) {
@@ -249,6 +232,7 @@ private:
         const auto& head = L.field("head");
         const auto& h = L.field("smoothingLength");
         const auto& n = L.field("porosity");
+        const auto& pond = L.field("pondWater");
         const auto& V = geo_.volume();
         const auto& buffer = geo_.inBuffer();
         const long N = long(L.size());
@@ -263,8 +247,9 @@ private:
             geo_.forGhosts(L, h, std::size_t(i), [&](std::uint32_t j, const Vec<D>& xij, Real, Real F, Real Kij, Real sj) {
                 flux += V[j] * Kij * (sj - head[j] - head[i]) * F * xij;
             });
-            L.v[i] = -(geo_.correction(std::size_t(i)) * flux) / n[i];
+            L.v[i] = -(geo_.correction(std::size_t(i)) * flux) / (pond[i] != 0 ? Real(1) : n[i]);  // free water: v = q
         }
+        geo_.measureOutlets(L);
     }
 
     Schemes s_;

@@ -23,8 +23,8 @@ struct SeepageControls {
     // filled) falls below this is on the free surface: p = 0 there. On a
     // lattice (Wendland C2, h 1.5 dp) the top row sums to 0.75, the next to 0.99.
     Real surfaceThreshold = 0.85;
-    // Pond water that enters the soil goes back on top of its pond (the level
-    // is held: JIS A 1218's constant-head test) instead of leaving the case.
+    // The ponds are reservoirs held at their level (JIS A 1218's constant-head
+    // test): their water stays put, and the flow is steady from the start.
     bool constantLevel = false;
 
     static SeepageControls read(const Dictionary& d);

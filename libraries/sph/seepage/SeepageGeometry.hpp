@@ -32,6 +32,7 @@ public:
         Vec<D> normal;
         Real offset;
         int pond;
+        Real headShift = 0;  // added to H': an outflow plane's pressure where its images are taken (below)
     };
 
     SeepageGeometry(const Schemes& s, const SeepageControls& c, const SoilProperties& sp, Real rho0, const Vec<D>& g,
@@ -44,8 +45,8 @@ public:
         for (int d = 0; d < D; ++d) {
             if (box_.periodic[d] || box_.outflowBuffer <= 0) continue;
             const Vec<D> e = Vec<D>::Unit(d);
-            if (box_.outflow[2 * d]) outflowPlanes_.push_back({e, box_.lo[d] + box_.outflowBuffer, -1});
-            if (box_.outflow[2 * d + 1]) outflowPlanes_.push_back({e, box_.hi[d] - box_.outflowBuffer, -1});
+            if (box_.outflow[2 * d]) outlets_.push_back({e, box_.lo[d] + box_.outflowBuffer, 1});
+            if (box_.outflow[2 * d + 1]) outlets_.push_back({e, box_.hi[d] - box_.outflowBuffer, -1});
         }
     }
 
@@ -151,7 +152,7 @@ public:
                 const Vec<D> xij = xmj - 2 * m.normal.dot(xmj) * m.normal;  // x_i - x_j' is x_i' - x_j reflected
                 const Vec<D> xj = L.x[i] - xij;                            // x_j' (periodic image included)
                 f(j, xij, r2, K::F(std::sqrt(r2), hij), 2 / (resistivity_[i] + resistivity_[j]),
-                  height(xj) + height(xj - 2 * (m.normal.dot(xj) - m.offset) * m.normal));
+                  height(xj) + height(xj - 2 * (m.normal.dot(xj) - m.offset) * m.normal) + m.headShift);
             });
         }
     }
@@ -184,8 +185,8 @@ public:
         }
         // Near the outflow plane the buffer is missing from the sum: not a free surface.
         for (long i = 0; i < N; ++i)
-            for (const MirrorPlane& m : outflowPlanes_)
-                if (std::abs(m.normal.dot(L.x[i]) - m.offset) < K::supportFactor * h[i]) surface[i] = 0;
+            for (const Outlet& o : outlets_)
+                if (std::abs(o.normal.dot(L.x[i]) - o.offset) < K::supportFactor * h[i]) surface[i] = 0;
         std::vector<Real> top(N);
         for (long i = 0; i < N; ++i) top[i] = height(L.x[i]) + Real(0.5) * std::pow(volume_[i], Real(1) / D);
         ponds_ = findPonds(surface, top, [&](std::size_t i, auto&& visit) {
@@ -204,7 +205,34 @@ public:
         }
         planes_.clear();
         for (std::size_t P = 0; P < ponds_.level.size(); ++P) planes_.push_back({up_, ponds_.level[P], int(P)});
-        planes_.insert(planes_.end(), outflowPlanes_.begin(), outflowPlanes_.end());
+        const auto& head = L.extra.at("head");
+        for (Outlet& o : outlets_) {
+            // The images are taken across the plane midway between the sample's
+            // particles nearest the outlet and the buffer's: across the outlet
+            // itself they would leave a hole (up to a particle spacing wide)
+            // where the buffer's first row was, a resistance that cost 10 % of K
+            // at n 0.15, dp 1 mm, L 0.03 m.
+            Real in = 1e300, out = 1e300;
+            for (long i = 0; i < N; ++i) {
+                const Real d = o.side * (o.normal.dot(L.x[i]) - o.offset);
+                if (inBuffer_[i]) out = std::min(out, -d);
+                else in = std::min(in, d);
+            }
+            o.images = in < 1e299 && out < 1e299 ? o.offset + o.side * Real(0.5) * (in - out) : o.offset;
+            // p = 0 lies on the outlet, a distance delta from the images' plane:
+            // they carry p' = -p + 2 p(images' plane), p(images' plane) = delta dp/dn,
+            // dp/dn from a line fitted to the head of the sample's particles
+            // within a support of the outlet (the last solve's: it changes slowly).
+            Real sd = 0, sh = 0, sdd = 0, sdh = 0, c = 0;
+            for (long i = 0; i < N; ++i) {
+                const Real d = o.side * (o.normal.dot(L.x[i]) - o.offset);
+                if (inBuffer_[i] || d >= K::supportFactor * h[i]) continue;
+                sd += d; sh += head[i]; sdd += d * d; sdh += d * head[i]; ++c;
+            }
+            const Real slope = c > 1 && c * sdd - sd * sd > 0 ? (c * sdh - sd * sh) / (c * sdd - sd * sd) : Real(0);  // dH/dd
+            const Real dpdn = o.side * slope - o.normal.dot(up_);                                                   // (dp/dn) / (rho0 g)
+            planes_.push_back({o.normal, o.images, -1, 2 * (o.images - o.offset) * dpdn});
+        }
     }
 
     // V_i / (sum_j V_j W_ij, the mirror images and walls included): the volume
@@ -252,6 +280,25 @@ public:
         }
     }
 
+    // Each outlet's flux: the volume mean of q = n v out through it over the
+    // sample's particles within a support of it (the constant-head test's q).
+    void measureOutlets(const ParticleSet<D>& L) {
+        const auto& h = L.extra.at("smoothingLength");
+        const auto& n = L.extra.at("porosity");
+        outletFlux_.clear();
+        for (const Outlet& o : outlets_) {
+            Real sum = 0, vol = 0;
+            for (std::size_t i = 0; i < L.size(); ++i) {
+                const Real d = o.side * (o.normal.dot(L.x[i]) - o.offset);
+                if (inBuffer_[i] || d >= K::supportFactor * h[i]) continue;
+                sum -= volume_[i] * n[i] * o.side * o.normal.dot(L.v[i]);
+                vol += volume_[i];
+            }
+            outletFlux_.push_back(vol > 0 ? sum / vol : Real(0));
+        }
+    }
+    const std::vector<Real>& outletFluxes() const { return outletFlux_; }
+
     const std::vector<Real>& volume() const { return volume_; }
     const std::vector<char>& inBuffer() const { return inBuffer_; }
     const Mat& correction(std::size_t i) const { return Minv_[i]; }
@@ -275,7 +322,17 @@ private:
     std::vector<Real> wallVolume_, dragRate_, volume_, resistivity_;
     std::vector<char> inBuffer_;
     std::vector<Mat> Minv_;
-    std::vector<MirrorPlane> planes_, outflowPlanes_;
+    // An outflow face's inner plane n.x = offset (the sample on side * n) and
+    // the plane its images are taken across.
+    struct Outlet {
+        Vec<D> normal;
+        Real offset;
+        int side;
+        Real images = 0;
+    };
+    std::vector<MirrorPlane> planes_;
+    std::vector<Outlet> outlets_;
+    std::vector<Real> outletFlux_;
     std::size_t surfaceCount_ = 0;
     Ponds ponds_;
     std::vector<int> pondOf_;
