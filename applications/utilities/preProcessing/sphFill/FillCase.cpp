@@ -26,6 +26,16 @@ Real readSmoothingLength(const std::string& caseDir) {
     return d.found("smoothingLength") ? d.getInRange("smoothingLength", 0.5, 4.0) : Schemes{}.hCoeff;
 }
 
+// A liquid given by rho0 alone, with no speed of sound (seepageSph's Darcy
+// limit), is incompressible: the fill gives it rho0 at every pressure.
+class IncompressibleFill final : public EquationOfStateOf<IncompressibleFill> {
+public:
+    explicit IncompressibleFill(Real rho0) : EquationOfStateOf<IncompressibleFill>(rho0, 0) {}
+    Real pressureOf(Real) const { return 0; }
+    Real densityOf(Real) const { return rho0; }
+    std::string describe() const override { return "incompressible"; }
+};
+
 bool readBinary(const std::string& caseDir) {
     const std::string f = caseDir + "/system/controlDict";
     if (!fs::exists(f)) return false;
@@ -46,9 +56,16 @@ FillEnvironment<D> readEnvironment(const std::string& caseDir, const FillSpec& s
     FillEnvironment<D> env;
     env.caseDir = caseDir;
     if (spec.needsLiquidProperties() || std::filesystem::exists(caseDir + "/constant/liquidProperties")) {
-        const LiquidProperties lp = LiquidProperties::read(Dictionary::fromFile(caseDir + "/constant/liquidProperties"));
-        env.eos = lp.eos;
-        env.mu = lp.mu;
+        const Dictionary d = Dictionary::fromFile(caseDir + "/constant/liquidProperties");
+        if (d.found("rho0") && !d.found("c0") && !d.found("B") && !d.found("equationOfState")) {
+            d.checkKeys({"rho0", "mu"});
+            env.eos = std::make_shared<IncompressibleFill>(d.getInRange("rho0", 100, 50000));
+            env.mu = d.found("mu") ? d.getInRange("mu", 0, 1e6) : 1e-3;
+        } else {
+            const LiquidProperties lp = LiquidProperties::read(d);
+            env.eos = lp.eos;
+            env.mu = lp.mu;
+        }
     }
     if (spec.needsGravity()) env.g = readGravity<D>(Dictionary::fromFile(caseDir + "/constant/g"));
     return env;
