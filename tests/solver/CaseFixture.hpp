@@ -207,18 +207,20 @@ inline RunResult runLiquidSph(const fs::path& caseDir, const std::string& logNam
     return r;
 }
 
-// Runs sphFill (when fill) and soilWaterSph on `caseDir`, logs log.fill and log;
+// Runs sphFill (when fill) and the solver on `caseDir`, logs log.fill and log;
 // the output is the solver's log, or the fill's when the solver did not start.
-inline RunResult runSoilWaterSph(const fs::path& caseDir, bool fill = true) {
+inline RunResult runFilledCase(const fs::path& caseDir, const std::string& solver, bool fill = true) {
     const std::string dir = caseDir.string();
     const std::string cmd = "cd '" + dir + "' && " + (fill ? "'" SPH_BIN_DIR "/sphFill' > log.fill 2>&1 && " : std::string()) +
-                            "env " + defaultThreads() + " '" SPH_BIN_DIR "/soilWaterSph' > log 2>&1";
+                            "env " + defaultThreads() + " '" SPH_BIN_DIR "/" + solver + "' > log 2>&1";
     const int status = std::system(cmd.c_str());
     RunResult r;
     r.exitCode = (status != -1 && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
     r.output = fs::exists(caseDir / "log") ? readBytes(caseDir / "log") : readBytes(caseDir / "log.fill");
     return r;
 }
+
+inline RunResult runSoilWaterSph(const fs::path& caseDir, bool fill = true) { return runFilledCase(caseDir, "soilWaterSph", fill); }
 
 // Names of the time folders of a case, in time order.
 inline std::vector<std::string> timeFolderNames(const fs::path& caseDir) {
