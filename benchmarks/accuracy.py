@@ -2,7 +2,9 @@
 """Run time against error (issue 5): the dam break (front-speed error and mean
 error in Z against Martin & Moyce), Poiseuille flow (L2 error against the
 analytic series) and the falling-head test (K error, JIS A 1218 evaluation),
-each at three resolutions, one curve per scheme choice.
+each at three resolutions, one curve per scheme choice; and the falling head
+at the real sand's K = 5.5e-5 m/s with the pressure-implicit seepageSph
+(issue 16), beside soilWaterSph's cost for the same run projected from 0.1 s of it.
 Called by `benchmarks/run --accuracy [dam break|Poiseuille|falling head ...]`:
 with case names, only those are rerun and the other rows are kept from the last
 accuracy.csv. Writes docs/benchmarks/accuracy.csv, accuracy.png and accuracy.md."""
@@ -17,7 +19,7 @@ import run as bench
 
 ROOT = bench.ROOT
 OUT = bench.OUT
-CASES = ("dam break", "Poiseuille", "falling head")
+CASES = ("dam break", "Poiseuille", "falling head", "real-K falling head")
 # Scheme choices: the kernel, and the density method (summation instead of the
 # continuity equation; the falling-head case has its own density model in the
 # soil, so it runs the kernels only). Precision: the solvers are double only.
@@ -25,7 +27,7 @@ CASES = ("dam break", "Poiseuille", "falling head")
 # Poiseuille tutorial runs the cubic spline with summation density).
 CONTINUITY = ("system/sphSchemes", "densityMethod", "continuity")
 SCHEMES = {"WendlandC2": ([("system/sphSchemes", "kernel", "WendlandC2"), CONTINUITY], CASES),
-           "cubicSpline": ([("system/sphSchemes", "kernel", "cubicSpline"), CONTINUITY], CASES),
+           "cubicSpline": ([("system/sphSchemes", "kernel", "cubicSpline"), CONTINUITY], CASES[:3]),
            # Summation density only where there is no free surface: at one its kernel
            # deficit pulls the surface particles together (the dam break at
            # a/dp = 50 blew up at t = 0.5 s with it).
@@ -84,11 +86,36 @@ def falling_head(scheme, edits, n):
     return dict(case="falling head", scheme=scheme, resolution=n, wall_s=wall(case, "soilWaterSph"), error=abs(Km / K - 1))
 
 
+def falling_head_real_k(scheme, edits, n):
+    """The fallingHeadRealSand tutorial's sample (n 0.4, K 5.5e-5 m/s, L 0.04 m, 182 s) at L/dp = n,
+    with seepageSph; and soilWaterSph on the fallingHead tutorial's case at the same K and dp,
+    run for 0.1 s: its wall time per simulated second, times 182 s (its steps are acoustic,
+    the same size throughout)."""
+    L, K, T = 0.04, 5.5e-5, 182.0
+    case = bench.prepare(f"acc_fhrs_{n}", os.path.join(ROOT, "tutorials/seepageSph/fallingHeadRealSand"),
+                         [("system/fillDict", "dp", repr(L / n))] + edits)
+    bench.solve(case, 2, "seepageSph")
+    out = bench.run([os.path.join(bench.BIN, "sphFallingHead"), "-case", case, "-func", "standpipe", "-L", repr(L),
+                     "-t1", repr(0.2 * T), "-t2", repr(T), "-input", repr(K)])
+    Km = float(re.search(r"^K = (\S+) m/s", out, re.M).group(1))
+    implicit = dict(case="real-K falling head", scheme="seepageSph", resolution=n, wall_s=wall(case, "seepageSph"), error=abs(Km / K - 1))
+    ex = bench.prepare(f"acc_fhrs_explicit_{n}", os.path.join(ROOT, "tutorials/soilWaterSph/fallingHead"),
+                       [("system/fillDict", "dp", repr(L / n)), ("system/fillDict", "regions/sample/hydraulicConductivity", repr(K)),
+                        ("system/controlDict", "endTime", "0.1"), ("system/controlDict", "writeInterval", "0.1"),
+                        ("system/controlDict", "logInterval", "20")] + edits)
+    bench.solve(ex, 2, "soilWaterSph")
+    log = open(os.path.join(ex, "log.soilWaterSph.2")).read()
+    pts = [(float(t), float(c)) for t, c in re.findall(r"^Time = (\S+)\n.*\n.*ClockTime = ([0-9.]+) s", log, re.M)]
+    rate = (pts[-1][1] - pts[0][1]) / (pts[-1][0] - pts[0][0])  # wall seconds per simulated second, set-up excluded
+    projected = dict(case="real-K falling head", scheme="soilWaterSph (projected)", resolution=n, wall_s=rate * T, error=float("nan"))
+    return [implicit, projected]
+
+
 def main(only=()):
     rows = []
     path = os.path.join(OUT, "accuracy.csv")
     if only and os.path.exists(path):  # keep the rows of the cases not rerun
-        rows = [dict(r, resolution=int(r["resolution"]), wall_s=float(r["wall_s"]), error=float(r["error"]),
+        rows = [dict(r, resolution=int(r["resolution"]), wall_s=float(r["wall_s"]), error=float(r["error"] or "nan"),
                      error2=float(r["error2"]) if r["error2"] else "")
                 for r in csv.DictReader(open(path)) if r["case"] not in only]
     for scheme, (edits, cases) in SCHEMES.items():
@@ -102,7 +129,11 @@ def main(only=()):
         if run_("falling head"):
             for n in (10, 20, 40):
                 rows.append(falling_head(scheme, edits, n)); print(rows[-1], flush=True)
-    rows.sort(key=lambda r: (list(SCHEMES).index(r["scheme"]), CASES.index(r["case"]), r["resolution"]))
+        if run_("real-K falling head"):
+            for n in (20, 40, 80):
+                rows += falling_head_real_k(scheme, edits, n); print(rows[-2:], flush=True)
+    order = list(SCHEMES) + ["seepageSph", "soilWaterSph (projected)"]
+    rows.sort(key=lambda r: (CASES.index(r["case"]) == 3, order.index(r["scheme"]), CASES.index(r["case"]), r["resolution"]))
     with open(os.path.join(OUT, "accuracy.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=["case", "scheme", "resolution", "wall_s", "error", "error2"])
         w.writeheader()
@@ -112,6 +143,8 @@ def main(only=()):
              "| case | scheme | resolution | wall time [s] | error |", "|---|---|---|---|---|"]
     for r in rows:
         e = (f"front speed {100 * r['error']:.1f} %, mean error in Z {100 * r['error2']:.1f} %" if r["case"] == "dam break"
+             else "not run: projected from 0.1 s of it" if r["error"] != r["error"]
+             else f"K {100 * r['error']:.2f} %" if r["case"] == "real-K falling head"
              else f"K {100 * r['error']:.1f} %" if r["case"] == "falling head" else f"L2 {100 * r['error']:.2f} %")
         lines.append(f"| {r['case']} | {r['scheme']} | {'a/dp' if r['case'] == 'dam break' else 'L/dp'} = {r['resolution']} | {r['wall_s']:.1f} | {e} |")
     lines += ["", "![run time against error](accuracy.png)"]
@@ -120,19 +153,28 @@ def main(only=()):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
+    fig, axes = plt.subplots(1, 4, figsize=(17, 3.8))
     for ax, case, label in ((axes[0], "dam break", "front-speed error"), (axes[1], "Poiseuille", "L2 error"),
-                            (axes[2], "falling head", "|K/K_input - 1|")):
-        for scheme in SCHEMES:
-            pts = [(r["wall_s"], r["error"]) for r in rows if r["case"] == case and r["scheme"] == scheme]
+                            (axes[2], "falling head", "|K/K_input - 1|"), (axes[3], "real-K falling head", "|K/K_input - 1|")):
+        if case == "real-K falling head":
+            for r in rows:
+                if r["case"] == case and r["scheme"] == "soilWaterSph (projected)":
+                    ax.axvline(r["wall_s"], color="C3", ls="--", lw=1)
+                    ax.text(r["wall_s"], 0.5, f" L/dp {r['resolution']}", color="C3", rotation=90, fontsize=7, va="center",
+                            transform=ax.get_xaxis_transform())
+            ax.plot([], [], "--", color="C3", lw=1, label="soilWaterSph, projected wall time")
+            ax.set_title("falling head, K = 5.5e-5 m/s (182 s)")
+        for scheme in order:
+            pts = [(r["wall_s"], r["error"]) for r in rows if r["case"] == case and r["scheme"] == scheme and r["error"] == r["error"]]
             if not pts:
                 continue
             ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=scheme)
         ax.set_xlabel("wall time [s], 2 threads")
         ax.set_ylabel(label)
-        ax.set_title(case)
+        if case != "real-K falling head":
+            ax.set_title(case)
         ax.grid(alpha=0.3, which="both")
-        ax.legend()
+        ax.legend(fontsize=8, loc="upper right" if case == "real-K falling head" else "best")
     fig.tight_layout()
     fig.savefig(os.path.join(OUT, "accuracy.png"), dpi=120)
 
