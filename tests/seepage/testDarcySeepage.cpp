@@ -129,6 +129,22 @@ TEST_CASE("seepageSph: falling head at the real sand's K within 2 %, in steps se
         REQUIRE(std::regex_search(log, m, std::regex("Steps ([0-9]+),")));
         CHECK(std::stol(m[1]) < 500);
     }
+    SECTION("3D: n 0.3, a 0.01 x 0.01 m column, periodic across, dp 2 mm") {
+        SeepageCase k;
+        TempDir c("seepageFallingHead3D");
+        writeSeepageCase(c, k);
+        c.write("system/fillDict", header("fillDict") + "dimension 3;\ndp 0.002;\nregions\n{\n"
+                "sample { shape box; min (0 -0.02 0); max (0.01 0.04 0.01); phase solid; mode fill; porosity 0.3; "
+                "soilDensity 2560; hydraulicConductivity 5.5e-5; }\n"
+                "water { shape box; min (0 -0.02 0); max (0.01 0.1 0.01); phase liquid; mode fill; hydrostatic yes; poreWater spread; }\n}\n");
+        c.write("constant/domain", header("domain") + "min (0 -0.02 0);\nmax (0.01 0.16 0.01);\nperiodic (x z);\noutflow (ymin);\noutflowBuffer 0.02;\n");
+        c.write("constant/g", header("g") + "value (0 -9.81 0);\n");
+        c.write("system/controlDict", std::regex_replace(std::regex_replace(c.read("system/controlDict"), std::regex("min \\(0 ([^ )]+)\\)"),
+                                                                            "min (0 $1 0)"), std::regex("max \\(0.02 ([^ )]+)\\)"), "max (0.01 $1 0.01)"));
+        const Real K = fallingHeadK(c, k);  // a = A: sphFallingHead's default ratio
+        INFO("K measured " << K);
+        CHECK(std::abs(K / k.K - 1) <= 0.02);
+    }
     SECTION("n 0.15, K 2e-4 m/s, a 0.03 m sample under 0.08 m") {
         SeepageCase k;
         k.n = 0.15;

@@ -72,6 +72,7 @@ public:
     void initialise(Particles<D>& p, Real, bool freshStart) override {
         geo_.setupSolid(p);
         auto& L = p.liquid;
+        const bool ownState = !freshStart && L.hasField("head") && L.hasField("pondWater");  // seepageSph wrote it
         for (const char* f : {"head", "porosity", "smoothingLength"})
             if (!L.hasField(f)) L.addField(f);
         if (!L.hasField("pondWater")) {
@@ -83,10 +84,11 @@ public:
         }
         // A restart keeps the written head and velocity: re-solving from the
         // converged head would move it by the solver's tolerance, and the run
-        // would no longer equal an uninterrupted one. A fresh start solves
+        // would no longer equal an uninterrupted one. A fresh start (or a state
+        // another solver wrote) solves
         // until the outlet's pressure gradient, which its images read from the
         // last head, has settled (each pass moves it by about delta/L).
-        if (!freshStart) return solve(p, /*keepState=*/true);
+        if (ownState) return solve(p, /*keepState=*/true);
         for (int pass = 0; pass < startPasses; ++pass) solve(p, false);
     }
 
@@ -129,9 +131,9 @@ public:
 
     void setMaxCo(Real c) { maxCo_ = c; }
 
+private:
     static constexpr int startPasses = 4;
 
-private:
     Real height(const Vec<D>& x) const { return up_.dot(x); }
 
     // Pond water that has entered the soil (more than half its support soil)

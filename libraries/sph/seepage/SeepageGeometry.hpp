@@ -52,30 +52,13 @@ public:
 
     // The fixed soil and walls, once.
     void setupSolid(const Particles<D>& p) {
-        const auto& S = p.solid;
-        solidCells_.build(S.x);
+        solidCells_.build(p.solid.x);
         wallCells_.build(p.wall.x);
-        sc_.trueVolume.resize(S.size());
-        sc_.bulkVolume.resize(S.size());
-        sc_.gOverK.resize(S.size());
         wallVolume_.resize(p.wall.size());
         for (std::size_t k = 0; k < p.wall.size(); ++k) wallVolume_[k] = p.wall.m[k] / rho0_;
-        if (S.empty()) { kMax_ = 0; return; }
-        for (const char* f : {"porosity", "soilDensity", "conductivity"})
-            if (!S.extra.count(f))
-                throw std::runtime_error(std::string("solid particles lack the field '") + f +
-                                         "' (fill the soil with sphFill: porosity, soilDensity, hydraulicConductivity)");
-        const auto& n = S.extra.at("porosity");
-        const auto& rs = S.extra.at("soilDensity");
-        const auto& Kc = S.extra.at("conductivity");
-        std::vector<Real> cond(S.size());
-        sp_.conductivity->conductivities(n.data(), Kc.data(), cond.data(), S.size());
-        kMax_ = *std::max_element(cond.begin(), cond.end());
-        for (std::size_t j = 0; j < S.size(); ++j) {
-            sc_.trueVolume[j] = S.m[j] / rs[j];
-            sc_.bulkVolume[j] = sc_.trueVolume[j] / (1 - n[j]);
-            sc_.gOverK[j] = g_.norm() / cond[j];
-        }
+        std::vector<Real> conductivity;
+        soil::solidConstants(p.solid, sp_.conductivity.get(), g_.norm(), sc_, conductivity);
+        kMax_ = conductivity.empty() ? 0 : *std::max_element(conductivity.begin(), conductivity.end());
     }
 
     Real height(const Vec<D>& x) const { return up_.dot(x); }

@@ -12,10 +12,13 @@
 #include "sph/neighbours/CrossList.hpp"
 #include "sph/neighbours/VerletList.hpp"
 #include "sph/particles/ParticleSet.hpp"
+#include "sph/soil/ConductivityLaw.hpp"
 #include "sph/solver/Schemes.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace sph::soil {
@@ -51,6 +54,31 @@ struct SolidConstants {
     std::vector<Real> bulkVolume;  // m / rho_d = trueVolume / (1 - n): eq. 8's compensation
     std::vector<Real> gOverK;      // |g| / K  [1/s per unit porosity]
 };
+
+// The solid's constants from its fields (porosity, soilDensity, conductivity as
+// filled), with K from the conductivity law (null: K as filled) into `conductivity`.
+template <int D>
+void solidConstants(const ParticleSet<D>& S, const ConductivityLaw* law, Real g, SolidConstants& sc, std::vector<Real>& conductivity) {
+    sc.trueVolume.resize(S.size());
+    sc.bulkVolume.resize(S.size());
+    sc.gOverK.resize(S.size());
+    conductivity.resize(S.size());
+    if (S.empty()) return;
+    for (const char* f : {"porosity", "soilDensity", "conductivity"})
+        if (!S.extra.count(f))
+            throw std::runtime_error(std::string("solid particles lack the field '") + f +
+                                     "' (fill the soil with sphFill: porosity, soilDensity, hydraulicConductivity)");
+    const auto& n = S.extra.at("porosity");
+    const auto& rs = S.extra.at("soilDensity");
+    const auto& Kc = S.extra.at("conductivity");
+    if (law) law->conductivities(n.data(), Kc.data(), conductivity.data(), S.size());  // K(n)
+    else conductivity.assign(Kc.begin(), Kc.end());
+    for (std::size_t j = 0; j < S.size(); ++j) {
+        sc.trueVolume[j] = S.m[j] / rs[j];
+        sc.bulkVolume[j] = sc.trueVolume[j] / (1 - n[j]);
+        sc.gOverK[j] = g / conductivity[j];
+    }
+}
 
 // Porosity field and drag rate at the liquid particles.
 // n_i = 1 - sum_S V_s,j W(r_ij, h_s) (§4); drag per unit liquid mass = n_i (g/K)_i (v_L - v_S)

@@ -192,26 +192,9 @@ private:
     }
 
     void setupSolid(const Particles<D>& p) {
-        const auto& S = p.solid;
-        sc_.trueVolume.resize(S.size());
-        sc_.bulkVolume.resize(S.size());
-        sc_.gOverK.resize(S.size());
-        solidCells_.build(S.x);
-        if (S.empty()) return;  // the two-phase model on liquid alone (pressureGradient volume without soil)
-        for (const char* f : {"porosity", "soilDensity", "conductivity"})
-            if (!S.extra.count(f))
-                throw std::runtime_error(std::string("solid particles lack the field '") + f + "' (fill the soil with sphFill: porosity, soilDensity, hydraulicConductivity)");
-        const auto& n = S.extra.at("porosity");
-        const auto& rs = S.extra.at("soilDensity");
-        const auto& Kc = S.extra.at("conductivity");
-        conductivity_.resize(S.size());
-        if (sp_.conductivity) sp_.conductivity->conductivities(n.data(), Kc.data(), conductivity_.data(), S.size());  // K(n)
-        else conductivity_.assign(Kc.begin(), Kc.end());
-        for (std::size_t j = 0; j < S.size(); ++j) {
-            sc_.trueVolume[j] = S.m[j] / rs[j];
-            sc_.bulkVolume[j] = sc_.trueVolume[j] / (1 - n[j]);
-            sc_.gOverK[j] = g_.norm() / conductivity_[j];
-        }
+        solidCells_.build(p.solid.x);
+        // Empty: the two-phase model on liquid alone (pressureGradient volume without soil).
+        soil::solidConstants(p.solid, sp_.conductivity.get(), g_.norm(), sc_, conductivity_);
     }
 
     // Fixed walls in fixed soil: their porosity is computed once.
