@@ -105,20 +105,9 @@ public:
 
     void step(Particles<D>& p, Real, Real dt, long, StepReport<D>& rep) override {
         auto& L = p.liquid;
-        {
+        if (!c_.constantLevel) {
             Timers::Scope sc(this->timers_, "advection");
-            const auto& pond = L.field("pondWater");
-            const long N = long(L.size());
-            long outside = 0, bad = 0;
-#pragma omp parallel for schedule(static) reduction(+ : outside, bad)
-            for (long i = 0; i < N; ++i) {
-                if (pond[i] == 0 || c_.constantLevel) continue;
-                L.x[i] += dt * L.v[i];
-                box_.wrap(L.x[i]);
-                if (!L.x[i].allFinite() || !L.v[i].allFinite()) ++bad;
-                else if (!box_.contains(L.x[i])) ++outside;
-            }
-            collectLeaving(L, box_, bad, outside, rep);
+            kickDrift(L, box_, dt, rep, /*kick=*/false, &L.field("pondWater"));  // the pond water alone
         }
         if (rep.nonFinite) return;
         {

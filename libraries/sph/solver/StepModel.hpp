@@ -59,13 +59,16 @@ void collectLeaving(ParticleSet<D>& L, const Box<D>& box, long bad, long outside
 // The first half of kick-drift-kick for a moving set: v += dt/2 a, x += dt v
 // (wrapped across periodic faces), then the leaving particles are collected.
 // kick = false: the drift alone (a coupled model kicks its phases together first).
+// only: when given, the particles with only[i] == 0 stay (seepageSph's pore water).
 template <int D>
-void kickDrift(ParticleSet<D>& S, const Box<D>& box, Real dt, StepReport<D>& rep, bool kick = true) {
+void kickDrift(ParticleSet<D>& S, const Box<D>& box, Real dt, StepReport<D>& rep, bool kick = true,
+               const std::vector<Real>* only = nullptr) {
     const long N = static_cast<long>(S.size());
     const Real hdt = Real(0.5) * dt;
     long outside = 0, bad = 0;
 #pragma omp parallel for schedule(static) reduction(+ : outside, bad)
     for (long i = 0; i < N; ++i) {
+        if (only && (*only)[i] == 0) continue;
         if (kick) S.v[i] += hdt * S.a[i];
         S.x[i] += dt * S.v[i];
         box.wrap(S.x[i]);
