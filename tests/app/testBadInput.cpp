@@ -1,8 +1,8 @@
-// The bad-input matrix (issue 15): for every dictionary of a two-phase case,
-// the usual mistakes each stop the application with exit code 1 and one
-// message that names the file and the line, and leave every existing time
-// folder byte-identical. The rows are a table: a new dictionary or keyword
-// adds its rows to `rows()`.
+// The bad-input matrix (issue 15): for every dictionary of a two-phase case
+// (and of a seepageSph case), the usual mistakes each stop the application
+// with exit code 1 and one message that names the file and the line, and leave
+// every existing time folder byte-identical. The rows are a table: a new
+// dictionary or keyword adds its rows to `rows()` (or `seepageRows()`).
 #include "../solver/CaseFixture.hpp"
 
 #include <catch2/catch.hpp>
@@ -42,6 +42,31 @@ const std::vector<std::pair<std::string, std::string>> baseFiles = {
                                     "permeability\n{\n    type vanGenuchtenMualem;\n    psi 2.68;\n    xi 0.5;\n}\n"
                                     "suction\n{\n    type Hazen;\n    C 1.5e-5;\n    D10 1e-4;\n}\n"
                                     "drag\n{\n    type forchheimer;\n    b 0.5;\n}\n"},
+};
+
+// seepageSph's case (issue 16): its own dictionaries, system/sphSolution and a
+// liquid given by rho0 alone; the rest is soilWaterSph's and checked above.
+const std::vector<std::pair<std::string, std::string>> seepageFiles = {
+    {"system/controlDict", header("controlDict") +
+                               "application seepageSph;\nstartFrom latestTime;\nstartTime 0;\nendTime 20;\n"
+                               "deltaT 1;\nadjustTimeStep yes;\nmaxCo 0.25;\nwriteControl adjustableRunTime;\n"
+                               "writeInterval 10;\nwriteFormat ascii;\nlogInterval 100;\n"},
+    {"system/sphSchemes", header("sphSchemes") + "kernel WendlandC2;\nsmoothingLength 1.5;\n"},
+    {"system/sphSolution", header("sphSolution") +
+                               "head\n{\n    solver PCG;\n    preconditioner incompleteCholesky;\n    tolerance 1e-10;\n"
+                               "    maxIter 5000;\n}\nfreeWater\n{\n    conductivityRatio 1e4;\n    surfaceThreshold 0.85;\n"
+                               "    constantLevel no;\n}\n"},
+    {"system/fillDict", header("fillDict") +
+                            "dimension 2;\ndp 0.002;\nregions\n{\n"
+                            "    sample\n    {\n        shape box;\n        min (0 -0.02);\n        max (0.02 0.04);\n"
+                            "        phase solid;\n        mode fill;\n        porosity 0.4;\n        soilDensity 2560;\n"
+                            "        hydraulicConductivity 5.5e-5;\n    }\n"
+                            "    water\n    {\n        shape box;\n        min (0 -0.02);\n        max (0.02 0.1);\n"
+                            "        phase liquid;\n        mode fill;\n        hydrostatic yes;\n        poreWater spread;\n    }\n}\n"},
+    {"constant/liquidProperties", header("liquidProperties") + "rho0 1000;\nmu 1e-3;\n"},
+    {"constant/g", header("g") + "value (0 -9.81);\n"},
+    {"constant/domain", header("domain") + "min (0 -0.02);\nmax (0.02 0.16);\nperiodic (x);\noutflow (ymin);\noutflowBuffer 0.02;\n"},
+    {"constant/soilProperties", header("soilProperties") + "conductivity\n{\n    type KozenyCarman;\n    n0 0.4;\n    K0 5.5e-5;\n}\n"},
 };
 
 enum class Kind { setValue, dropSemicolon, unknownKeyword, missingFile, emptyFile, truncate, removeFile };
@@ -136,6 +161,29 @@ std::vector<Row> rows() {
     return t;
 }
 
+std::vector<Row> seepageRows() {
+    std::vector<Row> t;
+    auto values = [&](const std::string& file, const std::string& key, const std::vector<std::string>& vs) {
+        for (const auto& v : vs) t.push_back({file, key, 1, Kind::setValue, v});
+    };
+    const std::string so = "system/sphSolution", lp = "constant/liquidProperties", dm = "constant/domain";
+    values(so, "tolerance", {"-1", "0", "nan", "1", "abc"});
+    values(so, "maxIter", {"-1", "0", "nan", "abc"});
+    values(so, "conductivityRatio", {"-1", "0", "1", "nan", "1e300", "abc"});
+    values(so, "surfaceThreshold", {"-1", "0", "1", "nan", "abc"});
+    values(so, "constantLevel", {"abc"});
+    values(so, "solver", {"noSuchModel"});
+    values(so, "preconditioner", {"noSuchModel"});
+    values(lp, "rho0", {"-1", "0", "nan", "1e300", "abc"});
+    values(dm, "outflowBuffer", {"-1", "0", "nan", "abc"});
+    for (const auto& key : {"tolerance", "conductivityRatio"}) {
+        t.push_back({so, key, 1, Kind::dropSemicolon, ""});
+        t.push_back({so, key, 1, Kind::unknownKeyword, ""});
+    }
+    t.push_back({so, "", 1, Kind::emptyFile, ""});  // optional, with defaults: only empty
+    return t;
+}
+
 // 1-based line of the key's n-th occurrence (0: none).
 int lineOf(const std::string& text, const std::string& key, int occurrence) {
     std::istringstream in(text);
@@ -182,23 +230,32 @@ int apply(const Row& r, const fs::path& c) {
     return r.kind == Kind::unknownKeyword ? line + 1 : line;
 }
 
-// The case, filled and run to 0.002 s (time folders 0, 0.001, 0.002); then
-// endTime 0.004, so a mistake that is not caught would run and write.
+// The case, filled and run to its endTime (three time folders); then endTime
+// doubled, so that a mistake that is not caught would run and write.
+fs::path prepareCase(const TempDir& dir, const std::vector<std::pair<std::string, std::string>>& files, const std::string& solver,
+                     const std::vector<std::string>& times, const std::string& endTime, const std::string& later) {
+    for (const auto& [f, text] : files) dir.write(f, text);
+    const std::string env = defaultThreads() + " ";
+    REQUIRE(std::system(("env " + env + "'" SPH_BIN_DIR "/sphFill' -case '" + dir.str() + "' > '" + dir.str() + "/log.fill' 2>&1").c_str()) == 0);
+    REQUIRE(std::system(("env " + env + "'" SPH_BIN_DIR "/" + solver + "' -case '" + dir.str() + "' > '" + dir.str() + "/log.run' 2>&1").c_str()) == 0);
+    REQUIRE(timeFolderNames(dir.path()) == times);
+    std::string cd = dir.read("system/controlDict");
+    const std::string from = "endTime " + endTime + ";";
+    cd.replace(cd.find(from), from.size(), "endTime " + later + ";");
+    dir.write("system/controlDict", cd);
+    return dir.path();
+}
+
 const fs::path& baseCase() {
     static TempDir dir("badInput");
-    static bool ready = false;
-    if (!ready) {
-        for (const auto& [f, text] : baseFiles) dir.write(f, text);
-        const std::string env = defaultThreads() + " ";
-        REQUIRE(std::system(("env " + env + "'" SPH_BIN_DIR "/sphFill' -case '" + dir.str() + "' > '" + dir.str() + "/log.fill' 2>&1").c_str()) == 0);
-        REQUIRE(std::system(("env " + env + "'" SPH_BIN_DIR "/soilWaterSph' -case '" + dir.str() + "' > '" + dir.str() + "/log.run' 2>&1").c_str()) == 0);
-        REQUIRE(timeFolderNames(dir.path()) == std::vector<std::string>{"0", "0.001", "0.002"});
-        std::string cd = dir.read("system/controlDict");
-        cd.replace(cd.find("endTime 0.002;"), 14, "endTime 0.004;");
-        dir.write("system/controlDict", cd);
-        ready = true;
-    }
-    return dir.path();
+    static const fs::path p = prepareCase(dir, baseFiles, "soilWaterSph", {"0", "0.001", "0.002"}, "0.002", "0.004");
+    return p;
+}
+
+const fs::path& seepageCase() {
+    static TempDir dir("badInputSeepage");
+    static const fs::path p = prepareCase(dir, seepageFiles, "seepageSph", {"0", "10", "20"}, "20", "40");
+    return p;
 }
 
 std::vector<std::pair<std::string, std::string>> timeFolders(const fs::path& c) {
@@ -214,14 +271,11 @@ std::size_t count(const std::string& s, const std::string& what) {
     return n;
 }
 
-}  // namespace
-
-TEST_CASE("bad input: every mistake in every file stops with exit 1, one message naming the file and line, and no time folder touched",
-          "[app][input][badInput]") {
-    const fs::path& base = baseCase();
-    int failed = 0;
+// Runs each row on a copy of `base` (the fill's rows with sphFill, the others
+// with `solver`); returns the rows that failed, with what they printed.
+std::string failedRows(const fs::path& base, const std::vector<Row>& rows, const std::string& solver, int& failed) {
     std::ostringstream report;
-    for (const Row& r : rows()) {
+    for (const Row& r : rows) {
         TempDir c("badInputRow");
         fs::copy(base, c.path(), fs::copy_options::recursive);
         for (const auto& e : fs::directory_iterator(c.path()))
@@ -229,7 +283,7 @@ TEST_CASE("bad input: every mistake in every file stops with exit 1, one message
         const int line = apply(r, c.path());
         const auto before = timeFolders(c.path());  // as the user left them, the row's change included
         const bool fill = r.file == "system/fillDict";
-        const std::string app = fill ? "sphFill' -overwrite" : "soilWaterSph'";
+        const std::string app = fill ? "sphFill' -overwrite" : solver + "'";
         const std::string cmd = "env " + defaultThreads() + " '" SPH_BIN_DIR "/" + app + " -case '" + c.str() + "' > '" + c.str() + "/log.row' 2>&1";
         const int status = std::system(cmd.c_str());
         const int code = (status != -1 && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
@@ -256,6 +310,23 @@ TEST_CASE("bad input: every mistake in every file stops with exit 1, one message
                    << ": " << (pos == std::string::npos ? out.substr(out.size() > 300 ? out.size() - 300 : 0) : out.substr(pos, 300));
         }
     }
-    INFO(rows().size() << " rows; failed:" << report.str());
+    return report.str();
+}
+
+}  // namespace
+
+TEST_CASE("bad input: every mistake in every file stops with exit 1, one message naming the file and line, and no time folder touched",
+          "[app][input][badInput]") {
+    int failed = 0;
+    const std::string report = failedRows(baseCase(), rows(), "soilWaterSph", failed);
+    INFO(rows().size() << " rows; failed:" << report);
+    CHECK(failed == 0);
+}
+
+TEST_CASE("bad input: seepageSph's dictionaries, each mistake one message naming the file and line, no time folder touched",
+          "[app][input][badInput][seepage]") {
+    int failed = 0;
+    const std::string report = failedRows(seepageCase(), seepageRows(), "seepageSph", failed);
+    INFO(seepageRows().size() << " rows; failed:" << report);
     CHECK(failed == 0);
 }
