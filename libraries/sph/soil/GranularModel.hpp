@@ -230,7 +230,10 @@ private:
         for (long i = 0; i < N; ++i) {
             const Real r2 = S.rho[i] * S.rho[i];
             soilState_.A[i] = sigma_[i].template topLeftCorner<D, D>() / r2;
-            if (eps > 0) soilState_.R[i] = soil::artificialStress<D>(sigma_[i], S.rho[i], eps);
+            if (eps > 0) {
+                soilState_.R[i] = soil::artificialStress<D>(sigma_[i], S.rho[i], eps);
+                soilState_.tensile[i] = (soilState_.R[i].array() != 0).any();
+            }
             soilState_.rho[i] = S.rho[i];
             soilState_.m[i] = S.m[i];
             soilState_.v[i] = S.v[i];

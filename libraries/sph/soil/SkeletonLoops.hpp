@@ -24,9 +24,12 @@ template <int D>
 struct SkeletonPairState {
     std::vector<Mat<D>> A;  // sigma/rho^2 in the plane of motion
     std::vector<Mat<D>> R;  // artificial stress (already over rho^2)
+    std::vector<char> tensile;  // R != 0: only a tensile stress has one
     std::vector<Real> rho, m;
     std::vector<Vec<D>> v;
-    void resize(std::size_t n) { A.resize(n); R.assign(n, Mat<D>::Zero()); rho.resize(n); m.resize(n); v.resize(n); }
+    void resize(std::size_t n) {
+        A.resize(n); R.assign(n, Mat<D>::Zero()); tensile.assign(n, 0); rho.resize(n); m.resize(n); v.resize(n);
+    }
 };
 
 template <int D>
@@ -44,13 +47,15 @@ struct SkeletonPair {
     const K& kernel;
     const SkeletonParams<D>& prm;
     Mat<D> Ai, Ri;
+    bool tensileI;
     Vec<D> vi;
     Real rhoi;
 
-    Vec<D> operator()(const Mat<D>& Aj, const Mat<D>& Rj, Real mj, Real rhoj, const Vec<D>& vj, const Vec<D>& xij, Real r2) const {
+    Vec<D> operator()(const Mat<D>& Aj, const Mat<D>& Rj, bool tensileJ, Real mj, Real rhoj, const Vec<D>& vj, const Vec<D>& xij, Real r2) const {
         const Real r = std::sqrt(r2), F = kernel.F(r);
         Mat<D> T = Ai + Aj;
-        if (prm.artificialStress) T += std::pow(kernel.W(r) / prm.Wdp, prm.stressExponent) * (Ri + Rj);
+        // R_i + R_j = 0 for a pair in compression: no pow (it was 10 % of a coupled step).
+        if (prm.artificialStress && (tensileI || tensileJ)) T += std::pow(kernel.W(r) / prm.Wdp, prm.stressExponent) * (Ri + Rj);
         Vec<D> acc = mj * F * (T * xij);
         const Vec<D> vij = vi - vj;
         const Real vx = vij.dot(xij);
@@ -103,13 +108,13 @@ void skeletonAcceleration(ParticleSet<D>& S, const SkeletonPairState<D>& soil, c
     const Mat<D> noStress = Mat<D>::Zero();
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < N; ++i) {
-        const SkeletonPair<D, K> pair{kernel, prm, soil.A[i], soil.R[i], S.v[i], S.rho[i]};
+        const SkeletonPair<D, K> pair{kernel, prm, soil.A[i], soil.R[i], bool(soil.tensile[i]), S.v[i], S.rho[i]};
         Vec<D> a = prm.g - prm.damping * S.v[i];
         pairs.forEach(std::size_t(i), S.x, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
-            a += pair(soil.A[j], soil.R[j], S.m[j], S.rho[j], S.v[j], xij, r2);
+            a += pair(soil.A[j], soil.R[j], bool(soil.tensile[j]), S.m[j], S.rho[j], S.v[j], xij, r2);
         });
         soilWall.forEach(std::size_t(i), S.x, wallX, [&](std::uint32_t k, const Vec<D>& xik, Real r2) {
-            if (wall.m[k] > 0) a += pair(wall.A[k], noStress, wall.m[k], wall.rho[k], wall.v[k], xik, r2);
+            if (wall.m[k] > 0) a += pair(wall.A[k], noStress, false, wall.m[k], wall.rho[k], wall.v[k], xik, r2);
         });
         S.a[i] = a;
     }
@@ -127,8 +132,8 @@ std::vector<Vec<D>> skeletonWallForces(const ParticleSet<D>& S, const SkeletonPa
     for (long k = 0; k < N; ++k) {
         if (!(wall.m[k] > 0)) continue;
         wallSoil.forEach(std::size_t(k), wallX, S.x, [&](std::uint32_t i, const Vec<D>& xki, Real r2) {
-            const SkeletonPair<D, K> pair{kernel, prm, soil.A[i], soil.R[i], S.v[i], S.rho[i]};
-            f[k] -= S.m[i] * pair(wall.A[k], noStress, wall.m[k], wall.rho[k], wall.v[k], Vec<D>(-xki), r2);
+            const SkeletonPair<D, K> pair{kernel, prm, soil.A[i], soil.R[i], bool(soil.tensile[i]), S.v[i], S.rho[i]};
+            f[k] -= S.m[i] * pair(wall.A[k], noStress, false, wall.m[k], wall.rho[k], wall.v[k], Vec<D>(-xki), r2);
         });
     }
     return f;
