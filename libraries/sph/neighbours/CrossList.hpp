@@ -61,6 +61,22 @@ public:
         entry_.swap(entry);
     }
 
+    // Row i's entries are begin(i) ... begin(i + 1) - 1, in the order forEach visits them.
+    std::size_t begin(std::size_t i) const { return offset_[i]; }
+    std::size_t entries() const { return entry_.size(); }
+    static constexpr std::size_t none = std::size_t(-1);
+    // The entry of target j in row i, or none.
+    std::size_t find(std::size_t i, std::uint32_t j) const {
+        const auto b = entry_.begin() + offset_[i], e = entry_.begin() + offset_[i + 1];
+        const auto it = std::lower_bound(b, e, j, [](const Entry& a, std::uint32_t t) { return a.j < t; });
+        return it != e && it->j == j ? std::size_t(it - entry_.begin()) : none;
+    }
+    // Calls f(k, j) for every entry k of row i, target j (no geometry).
+    template <class F>
+    void forEachEntry(std::size_t i, F&& f) const {
+        for (std::size_t k = offset_[i], e = offset_[i + 1]; k < e; ++k) f(k, entry_[k].j);
+    }
+
     // Calls f(j, xij, r2), xij = queries[i] - targets[j], for every listed neighbour of i.
     template <class F>
     void forEach(std::size_t i, const std::vector<Vec<D>>& queries, const std::vector<Vec<D>>& targets, F&& f) const {

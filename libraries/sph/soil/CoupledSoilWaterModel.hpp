@@ -14,8 +14,6 @@
 #include "sph/soil/GranularModel.hpp"
 #include "sph/soil/SoilWaterModel.hpp"
 
-#include <sstream>
-
 namespace sph {
 
 template <int D, class K>
@@ -41,7 +39,7 @@ public:
         soil_.initialise(p, t, freshStart);
         liquid_.initialise(p, t, freshStart);
         if (!freshStart) return;  // the time folder holds the accelerations and the soil's pore force
-        liquid_.poreAcceleration(p, soil_.poreAcceleration());
+        liquid_.poreAcceleration(p, soil_.soilShares(p.solid), soil_.poreAcceleration());
         soil_.forces(p);
     }
 
@@ -74,7 +72,7 @@ public:
         }
         {
             typename Timers::Scope t(this->timers_, "soil");
-            liquid_.poreAcceleration(p, soil_.poreAcceleration());
+            liquid_.poreAcceleration(p, soil_.soilShares(p.solid), soil_.poreAcceleration());
             soil_.forces(p);
         }
         kick(p, half);

@@ -24,43 +24,56 @@
 
 namespace sph::soil {
 
-// Per liquid particle: the drag impulse of the last half kick, the sum of its weights, its soil width h_s.
+// Per liquid particle: the drag impulse of the last half kick, the sum of its
+// weights, its soil width h_s; the weights the porosity pass kept (SoilLoops.hpp),
+// and for each entry of the soil's liquid list (solidLiq) its entry in the
+// liquid's soil list (liqSolid), whose W it reads: each kernel value of the
+// coupling is evaluated once per step, not five times (two half kicks, two
+// reactions, the pore force).
 template <int D>
 struct DragExchange {
     std::vector<Vec<D>> J;
     std::vector<Real> weight;
     std::vector<Real> hs;
+    SoilPairWeights kept;
+    std::vector<std::size_t> soilEntry;
     void resize(std::size_t n) { J.resize(n); weight.resize(n); hs.resize(n); }
+    // After the lists are built: entry k of solidLiq row j is entry soilEntry[k] of liqSolid (CrossList::none: not listed there).
+    void link(const CrossList<D>& solidLiq, const CrossList<D>& liqSolid, std::size_t nSolid) {
+        soilEntry.resize(solidLiq.entries());
+        const long N = static_cast<long>(nSolid);
+#pragma omp parallel for schedule(static)
+        for (long j = 0; j < N; ++j)
+            solidLiq.forEachEntry(std::size_t(j), [&](std::size_t k, std::uint32_t i) { soilEntry[k] = liqSolid.find(i, std::uint32_t(j)); });
+    }
+    // W(r_ij, h_s,i) of entry k of solidLiq (0 beyond i's support).
+    Real soilSideW(std::size_t k) const { return soilEntry[k] == CrossList<D>::none ? Real(0) : kept.W[soilEntry[k]]; }
 };
 
 // Half kick of the liquid, tau, with the drag towards the moving soil (beta: the drag rate per liquid particle).
 // skip(i): particles that something else moves (the outflow buffer).
-template <int D, class K, class Skip>
+template <int D, class Skip>
 void dragKick(ParticleSet<D>& L, const LiquidWork<D>& w, const std::vector<Real>& beta, const ParticleSet<D>& S,
               const CrossList<D>& liqSolid, const SolidConstants& sc, Real tau, DragExchange<D>& ex, Skip&& skip) {
     const long N = static_cast<long>(L.size());
+    const auto& Wk = ex.kept.W;
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < N; ++i) {
         ex.J[i].setZero();
         ex.weight[i] = 0;
         if (skip(i)) continue;
-        const Real hs = ex.hs[i], r2max = K::supportFactor * K::supportFactor * hs * hs;
-        const K kernel(hs);  // one h for all of i's soil pairs
-        Real ws = 0, ms = 0;
-        Vec<D> vS = Vec<D>::Zero(), aS = Vec<D>::Zero();
-        liqSolid.forEach(i, L.x, S.x, [&](std::uint32_t j, const Vec<D>&, Real r2) {
-            if (r2 >= r2max) return;
-            const Real W = kernel.W(std::sqrt(r2));
-            const Real wij = sc.bulkVolume[j] * sc.gOverK[j] * W;
-            ws += wij;
-            ms += S.m[j] * W;
-            vS += wij * S.v[j];
-            aS += wij * S.a[j];
-        });
+        const Real ws = ex.kept.drag[i], ms = ex.kept.mass[i];
         if (!(ws > 0) || !(beta[i] > 0) || !(ms > 0)) {
             L.v[i] += tau * L.a[i];
             continue;
         }
+        Vec<D> vS = Vec<D>::Zero(), aS = Vec<D>::Zero();
+        liqSolid.forEachEntry(std::size_t(i), [&](std::size_t k, std::uint32_t j) {
+            if (Wk[k] == 0) return;
+            const Real wij = sc.bulkVolume[j] * sc.gOverK[j] * Wk[k];
+            vS += wij * S.v[j];
+            aS += wij * S.a[j];
+        });
         vS /= ws;
         aS /= ws;
         const Real mu = L.rho[i] * w.wallOpen[i] / ms;  // rho_L / rho_S, both over the same open volume
@@ -75,18 +88,17 @@ void dragKick(ParticleSet<D>& L, const LiquidWork<D>& w, const std::vector<Real>
 }
 
 // The soil's share of the liquid's drag impulses (minus them, by the same weights): v_j += dv_j.
-template <int D, class K>
-void dragReaction(ParticleSet<D>& S, const ParticleSet<D>& L, const CrossList<D>& solidLiq, const SolidConstants& sc,
-                  const DragExchange<D>& ex) {
+template <int D>
+void dragReaction(ParticleSet<D>& S, const CrossList<D>& solidLiq, const SolidConstants& sc, const DragExchange<D>& ex) {
     const long N = static_cast<long>(S.size());
 #pragma omp parallel for schedule(static)
     for (long j = 0; j < N; ++j) {
         Vec<D> J = Vec<D>::Zero();
         const Real vg = sc.bulkVolume[j] * sc.gOverK[j];
-        solidLiq.forEach(j, S.x, L.x, [&](std::uint32_t i, const Vec<D>&, Real r2) {
-            const Real hs = ex.hs[i];
-            if (!(ex.weight[i] > 0) || r2 >= K::supportFactor * K::supportFactor * hs * hs) return;
-            J += (vg * K::W(std::sqrt(r2), hs) / ex.weight[i]) * ex.J[i];
+        solidLiq.forEachEntry(std::size_t(j), [&](std::size_t k, std::uint32_t i) {
+            const Real W = ex.soilSideW(k);
+            if (!(ex.weight[i] > 0) || W == 0) return;
+            J += (vg * W / ex.weight[i]) * ex.J[i];
         });
         S.v[j] -= J / S.m[j];
     }
@@ -98,7 +110,7 @@ void dragReaction(ParticleSet<D>& S, const ParticleSet<D>& L, const CrossList<D>
 // particle j is the interpolation of -rho a_p over the liquid around it:
 //   grad p_j = -sum_i V_i W(r_ij, h_s,i) rho_i a_p,i / max(S_L, S_S),
 // S_L = sum_i V_i W the liquid's share of the support, S_S = sum_k V_k W the
-// soil's own (bulk volumes). In saturated soil S_L is the larger, and the soil
+// soil's own (bulk volumes, GranularModel::soilShares). In saturated soil S_L is the larger, and the soil
 // feels the pressure gradient that holds the liquid, operator for operator: at
 // rest exactly Archimedes' buoyancy, also at the soil surface, where the
 // liquid's volumes do not tile space. Above the water table S_L < S_S and the
@@ -108,30 +120,25 @@ void dragReaction(ParticleSet<D>& S, const ParticleSet<D>& L, const CrossList<D>
 // effective stress was 10 Pa too high at every depth, at dp 2 and 1 mm. Each
 // liquid particle handing (1 - n)/n of its pressure force to the soil left 1-5
 // Pa: sum (1 - n_i) V_i is not the solid volume where the volumes do not tile.)
-template <int D, class K>
+template <int D>
 void porePressureAcceleration(const ParticleSet<D>& S, const ParticleSet<D>& L, const LiquidWork<D>& w,
                               const std::vector<Vec<D>>& pressureAcc, const CrossList<D>& solidLiq,
-                              const CellList<D>& solidCells, Real hSoil, const std::vector<Real>& hs,
-                              std::vector<Vec<D>>& acc) {
+                              const std::vector<Real>& soilShare, const DragExchange<D>& ex, std::vector<Vec<D>>& acc) {
     acc.resize(S.size());
     const auto& rs = S.extra.at("soilDensity");
-    const K soilKernel(hSoil);
     const long N = static_cast<long>(S.size());
 #pragma omp parallel for schedule(static)
     for (long j = 0; j < N; ++j) {
-        Real SL = 0, SS = 0;
+        Real SL = 0;
         Vec<D> f = Vec<D>::Zero();
-        solidLiq.forEach(j, S.x, L.x, [&](std::uint32_t i, const Vec<D>&, Real r2) {
-            const Real h = hs[i];
-            if (r2 >= K::supportFactor * K::supportFactor * h * h) return;
-            const Real wt = L.m[i] / L.rho[i] * K::W(std::sqrt(r2), h);
+        solidLiq.forEachEntry(std::size_t(j), [&](std::size_t k, std::uint32_t i) {
+            const Real W = ex.soilSideW(k);
+            if (W == 0) return;
+            const Real wt = L.m[i] / L.rho[i] * W;
             SL += wt;
             f += (wt * L.rho[i] / w.nEff[i]) * pressureAcc[i];
         });
-        solidCells.forNeighbours(S.x[j], S.x, soilKernel.radius(), [&](std::uint32_t k, const Vec<D>&, Real r2) {
-            SS += S.m[k] / S.rho[k] * soilKernel.W(std::sqrt(r2));
-        });
-        const Real norm = std::max(SL, SS);
+        const Real norm = std::max(SL, soilShare[j]);
         acc[j] = norm > 0 ? Vec<D>(-f / (norm * rs[j])) : Vec<D>::Zero();
     }
 }

@@ -192,6 +192,20 @@ public:
         }
     }
 
+    // sum_k V_k W_jk over the soil around each soil particle j, itself
+    // included: the soil's share of the support, which the pore force reads.
+    const std::vector<Real>& soilShares(const ParticleSet<D>& S) {
+        share_.resize(S.size());
+        const long N = static_cast<long>(S.size());
+        const Real W0 = kernel_.W(0);
+#pragma omp parallel for schedule(static)
+        for (long j = 0; j < N; ++j) {
+            Real s = S.m[j] / S.rho[j] * W0;
+            pairs_.forEach(std::size_t(j), S.x, [&](std::uint32_t k, const Vec<D>&, Real r2) { s += S.m[k] / S.rho[k] * kernel_.W(std::sqrt(r2)); });
+            share_[j] = s;
+        }
+        return share_;
+    }
     // Pore water (a coupled model): grad p/rho_s per soil particle, which forces() subtracts.
     std::vector<Vec<D>>& poreAcceleration() { return poreAcc_; }
     // The liquid's positions and rest density (before initialise): a geostatic start
@@ -258,6 +272,7 @@ private:
     std::vector<SoilPointState> state_;
     soil::SkeletonPairState<D> soilState_, wallState_;
     std::vector<Vec<D>> poreAcc_;  // grad p/rho_s (empty: dry)
+    std::vector<Real> share_;      // soilShares()
     static constexpr const char* poreField[3] = {"poreGradientX", "poreGradientY", "poreGradientZ"};  // grad p/rho_s [m/s^2]
     std::vector<Vec<D>> waterX_;   // for the geostatic start only
     Real rhoW_ = 0;                // the liquid's rest density (0: dry)

@@ -99,26 +99,52 @@ void solidConstants(const ParticleSet<D>& S, const ConductivityLaw* law, Real g,
 // keeps its own n instead of a value rising towards 1; inside the soil the
 // lattice sum of V_b W (1.005 at h = 1.5 dp) would otherwise bias n by
 // 0.5 % (1 - n), which is 2 % of n at n = 0.2 and shows in the pore pressure.
-template <int D, class K>
+// With Keep (a moving soil), the pass also keeps, for the drag exchange and
+// the pore force (CouplingLoops.hpp), W(r_ij, h_s) of every entry of liqSolid
+// (0 beyond the support) and per liquid particle sum V_b (g/K) W and sum m W:
+// the positions do not change from here to the next step's first half kick.
+struct SoilPairWeights {
+    std::vector<Real> W, drag, mass;
+};
+
+template <int D, class K, bool Keep = false>
 void porosityAndDrag(const ParticleSet<D>& liq, LiquidWork<D>& w, const ParticleSet<D>& solid,
                      const CrossList<D>& liqSolid, const SolidConstants& sc, const ParticleSet<D>& wall,
                      const std::vector<Real>& wallVolume, const CrossList<D>& liqWall, Real hSolid,
-                     Real minPorosity, bool correction, std::vector<Real>& dragRate) {
+                     Real minPorosity, bool correction, std::vector<Real>& dragRate, SoilPairWeights* keep = nullptr) {
     const long N = static_cast<long>(liq.size());
+    if constexpr (Keep) {
+        keep->W.resize(liqSolid.entries());
+        keep->drag.resize(liq.size());
+        keep->mass.resize(liq.size());
+    }
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < N; ++i) {
         const Real hi = w.h[i];
         const Real hs = correction ? hi : Real(0.5) * (hi + hSolid);
         const K kernel(hs);  // one h for all of i's solid and wall pairs: no per-pair normalisation
-        Real phi = 0, gk = 0, bulk = 0;
+        Real phi = 0, gk = 0, bulk = 0, mass = 0;
         const Real r2max = K::supportFactor * K::supportFactor * hs * hs;
+        std::size_t k = liqSolid.begin(std::size_t(i));
         liqSolid.forEach(i, liq.x, solid.x, [&](std::uint32_t j, const Vec<D>&, Real r2) {
-            if (r2 >= r2max) return;  // listed for the skin, beyond the support
+            const std::size_t e = k++;
+            if (r2 >= r2max) {  // listed for the skin, beyond the support
+                if constexpr (Keep) keep->W[e] = 0;
+                return;
+            }
             const Real W = kernel.W(std::sqrt(r2));
             phi += sc.trueVolume[j] * W;
             bulk += sc.bulkVolume[j] * W;
             gk += sc.bulkVolume[j] * sc.gOverK[j] * W;
+            if constexpr (Keep) {
+                keep->W[e] = W;
+                mass += solid.m[j] * W;
+            }
         });
+        if constexpr (Keep) {
+            keep->drag[i] = gk;
+            keep->mass[i] = mass;
+        }
         // sum V_b n W / sum V_b W = 1 - sum V_s W / sum V_b W, since V_b n = V_b - V_s.
         if (!w.soilPorosity.empty()) w.soilPorosity[i] = bulk > 0 ? 1 - phi / bulk : Real(1);
         Real cover = 0;

@@ -160,12 +160,13 @@ public:
     // A moving soil's share of the last half kick's drag (minus the liquid's, CouplingLoops.hpp).
     void dragReaction(Particles<D>& p) {
         typename Timers::Scope t(this->timers_, "integration");
-        soil::dragReaction<D, K>(p.solid, p.liquid, solidLiq_, sc_, exchange_);
+        soil::dragReaction<D>(p.solid, solidLiq_, sc_, exchange_);
     }
     // grad p/rho_s at each soil particle, from the liquid's pressure force now.
-    void poreAcceleration(const Particles<D>& p, std::vector<Vec<D>>& acc) {
+    // soilShare: the soil's own sum_k V_k W at each soil particle (GranularModel::soilShares).
+    void poreAcceleration(const Particles<D>& p, const std::vector<Real>& soilShare, std::vector<Vec<D>>& acc) {
         typename Timers::Scope t(this->timers_, "forces");
-        soil::porePressureAcceleration<D, K>(p.solid, p.liquid, w_, pressureAcc_, solidLiq_, solidCells_, h0_, exchange_.hs, acc);
+        soil::porePressureAcceleration<D>(p.solid, p.liquid, w_, pressureAcc_, solidLiq_, soilShare, exchange_, acc);
     }
 private:
     // v <- v e^{-beta tau} + a (1 - e^{-beta tau})/beta: exact for the linear drag
@@ -177,7 +178,7 @@ private:
         auto& beta = L.field("dragRate");
         if (mobile_) {
             exchange_.resize(L.size());
-            soil::dragKick<D, K>(L, w_, beta, p.solid, liqSolid_, sc_, tau, exchange_, [&](long i) { return inBuffer(std::size_t(i)); });
+            soil::dragKick<D>(L, w_, beta, p.solid, liqSolid_, sc_, tau, exchange_, [&](long i) { return inBuffer(std::size_t(i)); });
             return;
         }
         const long N = static_cast<long>(L.size());
@@ -203,7 +204,9 @@ private:
         wallCells_.build(W.x);
         wallVolume_.resize(W.size());
         wallNEff_.assign(W.size(), 1);
-        for (std::size_t k = 0; k < W.size(); ++k) {
+        const long NW = static_cast<long>(W.size());
+#pragma omp parallel for schedule(static)  // a moving soil calls this every step
+        for (long k = 0; k < NW; ++k) {
             wallVolume_[k] = W.m[k] / lp_.rho0;
             if (!sp_.porosityCorrection) continue;
             Real phi = 0, cover = 0, bulk = 0;
@@ -285,8 +288,12 @@ private:
         // Timed apart from the search (the two used to nest and count twice).
         typename Timers::Scope t(this->timers_, "porosity and drag");
         auto& L = p.liquid;
-        soil::porosityAndDrag<D, K>(L, w_, p.solid, liqSolid_, sc_, p.wall, wallVolume_, liqWall_, h0_,
-                                    sp_.minPorosity, sp_.porosityCorrection, L.field("dragRate"));
+        if (mobile_)
+            soil::porosityAndDrag<D, K, true>(L, w_, p.solid, liqSolid_, sc_, p.wall, wallVolume_, liqWall_, h0_,
+                                              sp_.minPorosity, sp_.porosityCorrection, L.field("dragRate"), &exchange_.kept);
+        else
+            soil::porosityAndDrag<D, K>(L, w_, p.solid, liqSolid_, sc_, p.wall, wallVolume_, liqWall_, h0_,
+                                        sp_.minPorosity, sp_.porosityCorrection, L.field("dragRate"));
         L.field("porosity") = w_.porosity;
         if (unsaturated()) {
             partialSaturation(p);  // a nonlinear drag law shares its parallel region
@@ -451,6 +458,7 @@ private:
             Real hsMax = 0;
             for (std::size_t i = 0; i < L.size(); ++i) hsMax = std::max(hsMax, soilWidth(i));
             solidLiq_.build(p.solid.x, L.x, liqCells_, K::supportFactor * hsMax + skin);
+            exchange_.link(solidLiq_, liqSolid_, p.solid.size());
         }
         ++fixedBuilds_;
     }
