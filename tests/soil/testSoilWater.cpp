@@ -56,6 +56,7 @@ SoilFieldAt probe(const Vec<2>& x, Real n, Real K, bool correction, bool withFlo
         c.trueVolume.push_back(solid.m[j] / rhoS);
         c.bulkVolume.push_back(c.trueVolume.back() / (1 - n));
         c.gOverK.push_back(g / K);
+        c.dragVolume.push_back(c.bulkVolume.back() * c.gOverK.back());
     }
     std::vector<Real> wallVolume(wall.size(), dp * dp);
     soil::LiquidWork<2> w;

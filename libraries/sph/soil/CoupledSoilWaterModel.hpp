@@ -14,6 +14,9 @@
 #include "sph/soil/GranularModel.hpp"
 #include "sph/soil/SoilWaterModel.hpp"
 
+#include <iomanip>
+#include <sstream>
+
 namespace sph {
 
 template <int D, class K>
@@ -32,7 +35,18 @@ public:
     Vec<D> gravity() const override { return liquid_.gravity(); }
     const Box<D>& domain() const override { return liquid_.domain(); }
     std::size_t integrated(const Particles<D>& p) const override { return p.liquid.size() + p.solid.size(); }
-    std::string statistics() const override { return liquid_.statistics() + soil_.statistics(); }
+    // The two phases' own breakdowns, which the coupled one above only totals.
+    std::string statistics() const override {
+        std::ostringstream o;
+        auto phases = [&o](const char* name, const Timers& t) {
+            o << "Inside " << name << ":";
+            for (const auto& [phase, s] : t.entries()) o << "  " << phase << " " << std::fixed << std::setprecision(2) << s << " s";
+            o << "\n";
+        };
+        phases("liquid, coupled kick", liquid_.timers());
+        phases("soil", soil_.timers());
+        return liquid_.statistics() + soil_.statistics() + o.str();
+    }
 
     void initialise(Particles<D>& p, Real t, bool freshStart) override {
         soil_.setPoreWater(p.liquid.x, liquid_.rho0());  // a geostatic start carries the buoyant weight

@@ -57,7 +57,7 @@ void dragKick(ParticleSet<D>& L, const LiquidWork<D>& w, const std::vector<Real>
               const CrossList<D>& liqSolid, const SolidConstants& sc, Real tau, DragExchange<D>& ex, Skip&& skip) {
     const long N = static_cast<long>(L.size());
     const auto& Wk = ex.kept.W;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, 64)  // chunks: the soil pairs are in one part of the liquid (porosityAndDrag)
     for (long i = 0; i < N; ++i) {
         ex.J[i].setZero();
         ex.weight[i] = 0;
@@ -70,7 +70,7 @@ void dragKick(ParticleSet<D>& L, const LiquidWork<D>& w, const std::vector<Real>
         Vec<D> vS = Vec<D>::Zero(), aS = Vec<D>::Zero();
         liqSolid.forEachEntry(std::size_t(i), [&](std::size_t k, std::uint32_t j) {
             if (Wk[k] == 0) return;
-            const Real wij = sc.bulkVolume[j] * sc.gOverK[j] * Wk[k];
+            const Real wij = sc.dragVolume[j] * Wk[k];
             vS += wij * S.v[j];
             aS += wij * S.a[j];
         });
@@ -94,7 +94,7 @@ void dragReaction(ParticleSet<D>& S, const CrossList<D>& solidLiq, const SolidCo
 #pragma omp parallel for schedule(static)
     for (long j = 0; j < N; ++j) {
         Vec<D> J = Vec<D>::Zero();
-        const Real vg = sc.bulkVolume[j] * sc.gOverK[j];
+        const Real vg = sc.dragVolume[j];
         solidLiq.forEachEntry(std::size_t(j), [&](std::size_t k, std::uint32_t i) {
             const Real W = ex.soilSideW(k);
             if (!(ex.weight[i] > 0) || W == 0) return;

@@ -53,6 +53,7 @@ struct SolidConstants {
     std::vector<Real> trueVolume;  // m / rho_s
     std::vector<Real> bulkVolume;  // m / rho_d = trueVolume / (1 - n): eq. 8's compensation
     std::vector<Real> gOverK;      // |g| / K  [1/s per unit porosity]
+    std::vector<Real> dragVolume;  // bulkVolume gOverK: the drag's weight per unit W
 };
 
 // The solid's constants from its fields (porosity, soilDensity, conductivity as
@@ -62,6 +63,7 @@ void solidConstants(const ParticleSet<D>& S, const ConductivityLaw* law, Real g,
     sc.trueVolume.resize(S.size());
     sc.bulkVolume.resize(S.size());
     sc.gOverK.resize(S.size());
+    sc.dragVolume.resize(S.size());
     conductivity.resize(S.size());
     if (S.empty()) return;
     for (const char* f : {"porosity", "soilDensity", "conductivity"})
@@ -73,10 +75,13 @@ void solidConstants(const ParticleSet<D>& S, const ConductivityLaw* law, Real g,
     const auto& Kc = S.extra.at("conductivity");
     if (law) law->conductivities(n.data(), Kc.data(), conductivity.data(), S.size());  // K(n)
     else conductivity.assign(Kc.begin(), Kc.end());
-    for (std::size_t j = 0; j < S.size(); ++j) {
+    const long N = static_cast<long>(S.size());
+#pragma omp parallel for schedule(static)  // a moving soil calls this every step
+    for (long j = 0; j < N; ++j) {
         sc.trueVolume[j] = S.m[j] / rs[j];
         sc.bulkVolume[j] = sc.trueVolume[j] / (1 - n[j]);
         sc.gOverK[j] = g / conductivity[j];
+        sc.dragVolume[j] = sc.bulkVolume[j] * sc.gOverK[j];
     }
 }
 
@@ -118,7 +123,9 @@ void porosityAndDrag(const ParticleSet<D>& liq, LiquidWork<D>& w, const Particle
         keep->drag.resize(liq.size());
         keep->mass.resize(liq.size());
     }
-#pragma omp parallel for schedule(static)
+    // Chunks: the liquid is stored in cell order, so one thread's half of it would hold
+    // all of the soil pairs (the pore water) and the other's none (the free water).
+#pragma omp parallel for schedule(static, 64)
     for (long i = 0; i < N; ++i) {
         const Real hi = w.h[i];
         const Real hs = correction ? hi : Real(0.5) * (hi + hSolid);
@@ -135,7 +142,7 @@ void porosityAndDrag(const ParticleSet<D>& liq, LiquidWork<D>& w, const Particle
             const Real W = kernel.W(std::sqrt(r2));
             phi += sc.trueVolume[j] * W;
             bulk += sc.bulkVolume[j] * W;
-            gk += sc.bulkVolume[j] * sc.gOverK[j] * W;
+            gk += sc.dragVolume[j] * W;
             if constexpr (Keep) {
                 keep->W[e] = W;
                 mass += solid.m[j] * W;

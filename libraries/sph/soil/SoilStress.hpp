@@ -43,16 +43,21 @@ bool addStressFields(ParticleSet<D>& S) {
 
 template <int D>
 void gatherStress(ParticleSet<D>& S, std::vector<Tensor>& sigma, std::vector<SoilPointState>& state) {
-    const std::size_t N = S.size();
-    sigma.assign(N, Tensor::Zero());
-    state.resize(N);
-    for (int c = 0; c < stressField::count(D); ++c) {
-        const auto& f = S.field(stressField::components[c]);
-        const int r = stressField::row[c], k = stressField::col[c];
-        for (std::size_t i = 0; i < N; ++i) sigma[i](r, k) = sigma[i](k, r) = f[i];
+    const long N = static_cast<long>(S.size());
+    sigma.resize(S.size());
+    state.resize(S.size());
+    const Real* f[6];
+    for (int c = 0; c < stressField::count(D); ++c) f[c] = S.field(stressField::components[c]).data();
+    const Real* ep = S.field(stressField::plasticStrain).data();
+#pragma omp parallel for schedule(static)  // every step of a moving soil
+    for (long i = 0; i < N; ++i) {
+        sigma[i].setZero();
+        for (int c = 0; c < stressField::count(D); ++c) {
+            const int r = stressField::row[c], k = stressField::col[c];
+            sigma[i](r, k) = sigma[i](k, r) = f[c][i];
+        }
+        state[i].plasticStrain = ep[i];
     }
-    const auto& ep = S.field(stressField::plasticStrain);
-    for (std::size_t i = 0; i < N; ++i) state[i].plasticStrain = ep[i];
 }
 
 inline Real vonMisesOf(const Tensor& s) {
@@ -62,16 +67,15 @@ inline Real vonMisesOf(const Tensor& s) {
 
 template <int D>
 void scatterStress(ParticleSet<D>& S, const std::vector<Tensor>& sigma, const std::vector<SoilPointState>& state) {
-    const std::size_t N = S.size();
-    for (int c = 0; c < stressField::count(D); ++c) {
-        auto& f = S.field(stressField::components[c]);
-        const int r = stressField::row[c], k = stressField::col[c];
-        for (std::size_t i = 0; i < N; ++i) f[i] = sigma[i](r, k);
-    }
-    auto& ep = S.field(stressField::plasticStrain);
-    auto& pm = S.field(stressField::meanStress);
-    auto& vm = S.field(stressField::vonMises);
-    for (std::size_t i = 0; i < N; ++i) {
+    const long N = static_cast<long>(S.size());
+    Real* f[6];
+    for (int c = 0; c < stressField::count(D); ++c) f[c] = S.field(stressField::components[c]).data();
+    Real* ep = S.field(stressField::plasticStrain).data();
+    Real* pm = S.field(stressField::meanStress).data();
+    Real* vm = S.field(stressField::vonMises).data();
+#pragma omp parallel for schedule(static)  // every step of a moving soil
+    for (long i = 0; i < N; ++i) {
+        for (int c = 0; c < stressField::count(D); ++c) f[c][i] = sigma[i](stressField::row[c], stressField::col[c]);
         ep[i] = state[i].plasticStrain;
         pm[i] = sigma[i].trace() / 3;
         vm[i] = vonMisesOf(sigma[i]);

@@ -309,7 +309,9 @@ private:
     // exchange and the pore pressure on the soil read (the list is updateFixedNeighbours').
     void soilNeighbours(const Particles<D>& p) {
         exchange_.resize(p.liquid.size());
-        for (std::size_t i = 0; i < p.liquid.size(); ++i) exchange_.hs[i] = soilWidth(i);
+        const long N = static_cast<long>(p.liquid.size());
+#pragma omp parallel for schedule(static)
+        for (long i = 0; i < N; ++i) exchange_.hs[i] = soilWidth(std::size_t(i));
     }
 
     // The outflow buffer (constant/domain outflowBuffer): the liquid within it

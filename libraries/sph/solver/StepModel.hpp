@@ -143,6 +143,7 @@ public:
     virtual std::size_t integrated(const Particles<D>& p) const { return p.liquid.size(); }
 
     Timers& timers() { return timers_; }
+    const Timers& timers() const { return timers_; }
 
 protected:
     Timers timers_;
