@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""soilSPH benchmark suite (issue 5), one command: benchmarks/run [--full].
+"""soilSPH benchmark suite (issue 5), one command: benchmarks/run [--full] [--repeats=N].
 
 Runs, on the built tree, with 1 and 2 OpenMP threads:
   - throughput of liquidSph on the reference 2D dam break (4 m x 3 m tank,
@@ -7,11 +7,14 @@ Runs, on the built tree, with 1 and 2 OpenMP threads:
   - the idealised force pass (sphIdealPass), for the ratio in the same run;
   - cost growth: time per step per particle for N = 1e4 ... 1e6 (2D);
   - peak resident memory per particle.
-The short runs are each the fastest of three (a shared machine only slows a run).
+Each case runs 5 times (--repeats=N), interleaved with the other side of its
+ratios (A B A B ...); the table shows the median run, each ratio its median over
+the rounds' pairs and its spread, and a target is met only when the spread is.
 --full also runs the reference dam break to t = 0.8 s (the reference code: 321 s).
 --accuracy instead runs the run-time-against-error study (accuracy.py); with
 case names ("dam break", "Poiseuille", "falling head") only those are rerun.
-Writes docs/benchmarks/benchmarks.csv, docs/benchmarks/scaling.png and docs/benchmarks.md.
+Writes docs/benchmarks/benchmarks.csv, docs/benchmarks/ratios.csv, docs/benchmarks/scaling.png
+and docs/benchmarks.md.
 """
 import csv
 import datetime
@@ -20,9 +23,11 @@ import os
 import platform
 import re
 import shutil
+import statistics
 import subprocess
 import sys
 
+LOAD_AT_START = open("/proc/loadavg").read().split()[0]
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BIN = os.path.join(ROOT, "build", "bin")
 WORK = os.path.join(ROOT, "build", "benchmarkRuns")
@@ -75,36 +80,61 @@ def solve(case, threads, solver="liquidSph"):
     return r
 
 
-def best_of(case, threads, solver="liquidSph", reps=3):
-    """The fastest of a few runs: interference from the rest of a shared machine
-    only ever slows a run down (seen: the same 1e5-particle block at 4.8 and 5.5 M
-    particle-steps/s in two suites)."""
-    return min((solve(case, threads, solver) for _ in range(reps)), key=lambda r: r["compute_s"])
+def ideal_pass(threads):
+    pattern = r"particles (\d+) neighbours/particle ([0-9.]+) particle-steps/s ([0-9.e+]+) ns/interaction ([0-9.]+)"
+    m = re.search(pattern, run([os.path.join(BIN, "sphIdealPass"), "-passes", "400"], threads=threads))  # ~1-2 s
+    return dict(particles=int(m.group(1)), particle_steps_per_s=float(m.group(3)), ns_per_interaction=float(m.group(4)))
 
 
-def main(full):
+def interleaved(runs, reps):
+    """Runs each named thunk once per round, round-robin (A B C A B C ...), for reps
+    rounds: a slow spell of the shared machine then falls on every side of a ratio
+    alike. (Each side the fastest of three, run side after side, moved the ratios by
+    up to 18 points between two suites on the same commit, issue 17.)"""
+    out = {name: [] for name in runs}
+    for _ in range(reps):
+        for name, f in runs.items():
+            out[name].append(f())
+            print(name, out[name][-1], flush=True)
+    return out
+
+
+def median_run(results):
+    """The run of median throughput: the row the table shows."""
+    return sorted(results, key=lambda r: r["particle_steps_per_s"])[len(results) // 2]
+
+
+def paired(num, den, f):
+    """f(a, b) of each round's pair: the median and the spread (min, max) over the rounds."""
+    v = sorted(f(a, b) for a, b in zip(num, den))
+    return dict(median=statistics.median(v), lo=v[0], hi=v[-1], n=len(v))
+
+
+def per_step(r):
+    return r["compute_s"] / r["steps"]
+
+
+def main(full, reps):
     os.makedirs(WORK, exist_ok=True)
     os.makedirs(OUT, exist_ok=True)
-    rows = []
-    # Runs of a few seconds each: the comparisons below are ratios of them, and
-    # one-second runs scattered by +-5 % on this machine.
+    groups = {}   # name -> list of runs, in round order
+    rows = []     # (benchmark, dim, threads, name): the table's rows, the median run of each
+    # Runs of a few seconds each: one-second runs scattered by +-5 % on this machine.
     ref = prepare("damBreakReference", os.path.join(ROOT, "benchmarks/cases/damBreakReference"),
                   [("system/controlDict", "endTime", "0.05"), ("system/controlDict", "writeInterval", "0.05")])
     d3 = prepare("damBreak3D", os.path.join(ROOT, "tutorials/liquidSph/damBreak3D"),
                  [("system/controlDict", "endTime", "0.04"), ("system/controlDict", "writeInterval", "0.04")])
-    for threads in (1, 2):
-        for name, case, dim in (("damBreakReference 2D", ref, 2), ("damBreak 3D", d3, 3)):
-            r = best_of(case, threads)
-            rows.append(dict(benchmark=name, dim=dim, threads=threads, **r))
-            print(rows[-1], flush=True)
-        pattern = r"particles (\d+) neighbours/particle ([0-9.]+) particle-steps/s ([0-9.e+]+) ns/interaction ([0-9.]+)"
-        m = max((re.search(pattern, run([os.path.join(BIN, "sphIdealPass"), "-passes", "400"], threads=threads))  # ~1-2 s each
-                 for _ in range(3)), key=lambda m: float(m.group(3)))
-        rows.append(dict(benchmark="ideal force pass 2D", dim=2, threads=threads, particles=int(m.group(1)),
-                         particle_steps_per_s=float(m.group(3)), ns_per_interaction=float(m.group(4))))
-        print(rows[-1], flush=True)
+    # The solver against the idealised pass at 1 and 2 threads, and 2 threads against 1: one rotation.
+    runs = {}
+    for t in (1, 2):
+        runs[f"2D {t}"] = lambda t=t: solve(ref, t)
+        runs[f"ideal {t}"] = lambda t=t: ideal_pass(t)
+        runs[f"3D {t}"] = lambda t=t: solve(d3, t)
+        rows += [("damBreakReference 2D", 2, t, f"2D {t}"), ("damBreak 3D", 3, t, f"3D {t}"), ("ideal force pass 2D", 2, t, f"ideal {t}")]
+    groups.update(interleaved(runs, reps))
     # Cost growth: a still block of N particles, fixed steps, about 2e7 particle-steps each
     # so that the small cases are not lost in timer resolution.
+    runs = {}
     for target in (1e4, 1e5, 1e6):
         dp = math.sqrt(0.5 / target)
         steps = int(max(20, 2e7 / target))
@@ -114,59 +144,104 @@ def main(full):
                         ("system/controlDict", "deltaT", repr(1e-6)), ("system/controlDict", "endTime", repr(steps * 1e-6)),
                         ("system/controlDict", "writeInterval", repr(steps * 1e-6)), ("system/controlDict", "writeFormat", "binary"),
                         ("system/controlDict", "functions", "{}")])
-        r = best_of(case, 2)
-        rows.append(dict(benchmark="cost growth 2D", dim=2, threads=2, **r))
-        print(rows[-1], flush=True)
+        runs[f"block {int(target)}"] = lambda case=case: solve(case, 2)
+        rows.append(("cost growth 2D", 2, 2, f"block {int(target)}"))
+    groups.update(interleaved(runs, reps))
     # What a scene does not use: the liquid-only dam break in the two-phase solver,
-    # and a fixed soil skeleton against the same liquid without soil.
-    r = best_of(ref, 2, "soilWaterSph")
-    rows.append(dict(benchmark="damBreakReference 2D in soilWaterSph", dim=2, threads=2, **r))
-    print(rows[-1], flush=True)
+    # and a fixed soil skeleton against the same liquid without soil. And the same
+    # layer with a moving skeleton coupled with the water (issue 13): its step is
+    # set by the soil's P-wave (E 1e7: about a third of the liquid's), so it runs a
+    # shorter time; the comparison is the cost per step.
     soilEdits = [("system/fillDict", "dp", "0.0025"), ("system/fillDict", "regions/floor/max", "(0.2 0)"),
                  ("system/fillDict", "regions/soil/max", "(0.2 0.08)"), ("system/fillDict", "regions/water/max", "(0.2 0.16)"),
                  ("constant/domain", "max", "(0.2 0.3)"), ("system/controlDict", "endTime", "0.06"),
                  ("system/controlDict", "writeInterval", "0.06"), ("system/controlDict", "functions", "{}")]
     withSoil = prepare("soilLayer", os.path.join(ROOT, "tutorials/soilWaterSph/saturatedSoil"), soilEdits)
-    r = best_of(withSoil, 2, "soilWaterSph")
-    rows.append(dict(benchmark="saturated soil layer (fixed skeleton)", dim=2, threads=2, **r))
-    print(rows[-1], flush=True)
     noSoil = prepare("soilLayerWithoutSoil", os.path.join(ROOT, "tutorials/soilWaterSph/saturatedSoil"),
                      soilEdits + [("system/fillDict", "regions/soil/porosity", "0.999")])
     os.remove(os.path.join(noSoil, "0", "solid"))  # the same liquid particles, no skeleton
-    r = best_of(noSoil, 2, "soilWaterSph")
-    rows.append(dict(benchmark="same liquid without soil", dim=2, threads=2, **r))
-    print(rows[-1], flush=True)
-    # The same layer with a moving skeleton coupled with the water (issue 13): its
-    # step is set by the soil's P-wave (E 1e7: about a third of the liquid's), so
-    # it runs a shorter time; the comparison is the cost per step.
     mobile = prepare("soilLayerMobile", os.path.join(ROOT, "tutorials/soilWaterSph/saturatedSoil"),
-                     soilEdits + [("system/controlDict", "endTime", "0.02"), ("system/controlDict", "writeInterval", "0.02"),
+                     soilEdits + [("system/controlDict", "endTime", "0.01"), ("system/controlDict", "writeInterval", "0.01"),
                                   ("constant/soilProperties", "skeleton", "elastoplastic"),
                                   ("constant/soilProperties", "constitutiveLaw", "{ type DruckerPrager; E 1e7; nu 0.3; phi 30; c 0; }"),
                                   ("constant/soilProperties", "mobileSoil", "{ initialStress geostatic; }")])
-    r = best_of(mobile, 2, "soilWaterSph")
-    rows.append(dict(benchmark="saturated soil layer (moving skeleton)", dim=2, threads=2, **r))
-    print(rows[-1], flush=True)
     # The mixer's moving walls (issue 14): the stirred tank's rotating paddle
     # against a dam break of about the same liquid particle count.
     mixer = prepare("stirredTank", os.path.join(ROOT, "tutorials/liquidSph/stirredTank"),
                     [("system/controlDict", "endTime", "1"), ("system/controlDict", "writeInterval", "1"),
                      ("system/controlDict", "functions", "{}")])
-    r = best_of(mixer, 2)
-    rows.append(dict(benchmark="stirred tank 2D (rotating paddle)", dim=2, threads=2, **r))
-    print(rows[-1], flush=True)
     same = prepare("damBreakSameCount", os.path.join(ROOT, "benchmarks/cases/damBreakReference"),
                    [("system/fillDict", "dp", "0.018"), ("system/controlDict", "endTime", "0.1"),
                     ("system/controlDict", "writeInterval", "0.1")])
-    r = best_of(same, 2)
-    rows.append(dict(benchmark="dam break 2D, the stirred tank's particle count", dim=2, threads=2, **r))
-    print(rows[-1], flush=True)
+    runs = {"liquidSph 2": lambda: solve(ref, 2), "soilWaterSph liquid": lambda: solve(ref, 2, "soilWaterSph"),
+            "fixed skeleton": lambda: solve(withSoil, 2, "soilWaterSph"), "no soil": lambda: solve(noSoil, 2, "soilWaterSph"),
+            "moving skeleton": lambda: solve(mobile, 2, "soilWaterSph"),
+            "stirred tank": lambda: solve(mixer, 2), "dam break same count": lambda: solve(same, 2)}
+    groups.update(interleaved(runs, reps))
+    rows += [("damBreakReference 2D in soilWaterSph", 2, 2, "soilWaterSph liquid"),
+             ("saturated soil layer (fixed skeleton)", 2, 2, "fixed skeleton"), ("same liquid without soil", 2, 2, "no soil"),
+             ("saturated soil layer (moving skeleton)", 2, 2, "moving skeleton"),
+             ("stirred tank 2D (rotating paddle)", 2, 2, "stirred tank"),
+             ("dam break 2D, the stirred tank's particle count", 2, 2, "dam break same count")]
+    table = [dict(benchmark=b, dim=d, threads=t, runs=len(groups[k]), **median_run(groups[k])) for b, d, t, k in rows]
     if full:
         case = prepare("damBreakReferenceFull", os.path.join(ROOT, "benchmarks/cases/damBreakReference"), [])
         r = solve(case, 2)
-        rows.append(dict(benchmark="damBreakReference 2D to 0.8 s", dim=2, threads=2, **r))
-        print(rows[-1], flush=True)
-    report(rows)
+        table.append(dict(benchmark="damBreakReference 2D to 0.8 s", dim=2, threads=2, runs=1, **r))
+        print(table[-1], flush=True)
+    report(table, ratios(groups), reps)
+
+
+def ratios(g):
+    """The suite's ratios, each over the rounds' pairs: (statement, pair stats, format, target kind, target)."""
+    pss = lambda a, b: a["particle_steps_per_s"] / b["particle_steps_per_s"]
+    out = []
+    for t in (1, 2):
+        out.append((f"{t} thread(s): solver at {{}} of the idealised force pass", paired(g[f"2D {t}"], g[f"ideal {t}"], pss),
+                    "pct", None, None))
+    out.append(("Liquid-only dam break in soilWaterSph: {} time per step against liquidSph",
+                paired(g["soilWaterSph liquid"], g["liquidSph 2"], lambda a, b: per_step(a) / per_step(b) - 1), "signed", "within", 0.05))
+    out.append(("Fixed soil skeleton: {} time per step against the same liquid without soil",
+                paired(g["fixed skeleton"], g["no soil"], lambda a, b: per_step(a) / per_step(b) - 1), "signed", "at most", 0.30))
+    out.append(("Moving soil skeleton coupled with the water: {} the time per step of the same layer with skeleton fixed",
+                paired(g["moving skeleton"], g["fixed skeleton"], lambda a, b: per_step(a) / per_step(b)), "times", "at most", 2.0))
+    out.append(("Stirred tank (a rotating paddle): {} of the particle-steps/s of a dam break with about the same liquid particle count",
+                paired(g["stirred tank"], g["dam break same count"], pss), "pct", "at least", 0.70))
+    out.append(("2 threads / 1 thread (2D dam break): {}", paired(g["2D 2"], g["2D 1"], pss), "times", "at least", 1.8))
+    cost = lambda r: r["compute_s"] / (r["steps"] * r["particles"])
+    for n in ("1e5", "1e6"):
+        key = f"block {int(float(n))}"
+        out.append((f"Cost per step per particle at N = {n} against N = 1e4: {{}}",
+                    paired(g[key], g["block 10000"], lambda a, b: cost(a) / cost(b)), "times", "band", (0.9, 1.1)))
+    return out
+
+
+def verdict(st, kind, target):
+    """Met only when the whole spread [lo, hi] meets the target; missed when none of it does."""
+    if kind is None:
+        return ""
+    lo, hi = st["lo"], st["hi"]
+    if kind == "band":
+        a, b = target
+    else:
+        a, b = {"at most": (-math.inf, target), "at least": (target, math.inf), "within": (-target, target)}[kind]
+    if a <= lo and hi <= b:
+        return "met"
+    if hi < a or lo > b:
+        return "missed"
+    return "not decided: the spread straddles the target"
+
+
+def fmt(v, form):
+    return {"pct": f"{100 * v:.0f} %", "signed": f"{100 * v:+.1f} %", "times": f"{v:.2f}x"}[form]
+
+
+def target_text(kind, target, form):
+    if kind is None:
+        return ""
+    if kind == "band":
+        return f"target {target[0]:.1f}-{target[1]:.1f}"
+    return f"target {kind} {fmt(target, form).lstrip('+')}"
 
 
 def front_speed_error():
@@ -180,22 +255,29 @@ def front_speed_error():
     return f"front speed {v:.4f} vs Martin & Moyce {ve:.4f} ({100 * (v / ve - 1):+.1f} %)"
 
 
-def report(rows):
-    fields = ["benchmark", "dim", "threads", "particles", "total", "steps", "wall_s", "compute_s",
+def report(rows, ratio_list, reps):
+    fields = ["benchmark", "dim", "threads", "runs", "particles", "total", "steps", "wall_s", "compute_s",
               "particle_steps_per_s", "ns_per_interaction", "peak_MiB", "bytes_per_particle"]
     with open(os.path.join(OUT, "benchmarks.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=fields)
         w.writeheader()
         for r in rows:
             w.writerow({k: r.get(k, "") for k in fields})
+    with open(os.path.join(OUT, "ratios.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["ratio", "median", "min", "max", "pairs", "target", "verdict"])
+        for text, st, form, kind, target in ratio_list:
+            w.writerow([text.format("x"), f"{st['median']:.4f}", f"{st['lo']:.4f}", f"{st['hi']:.4f}", st["n"],
+                        target_text(kind, target, form), verdict(st, kind, target)])
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
     cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), platform.processor())
-    get = lambda name, t: next((r for r in rows if r["benchmark"] == name and r["threads"] == t), None)
     lines = ["# Benchmarks", "",
-             f"Generated by `benchmarks/run` on {datetime.date.today()}, commit `{commit}`, {os.cpu_count()} cores ({cpu}).",
+             f"Generated by `benchmarks/run` on {datetime.date.today()}, commit `{commit}`, {os.cpu_count()} cores ({cpu}); "
+             f"load average {LOAD_AT_START} at the start (it must be near 0: nothing else may run).",
              "Throughput counts liquid particles and the compute phases of the solver's timing breakdown",
              "(integration, neighbour search, porosity and drag, density, walls, forces); start-up and output are excluded.",
-             "ns / interaction: wall time per liquid-liquid pair (liquidSph and the idealised pass; wall pairs not counted).", "",
+             "ns / interaction: wall time per liquid-liquid pair (liquidSph and the idealised pass; wall pairs not counted).",
+             f"Each benchmark ran {reps} times, the cases of each group interleaved (A B C A B C ...); a row shows its median run.", "",
              "| benchmark | threads | liquid particles | steps | particle-steps/s | ns / interaction | peak memory / particle |",
              "|---|---|---|---|---|---|---|"]
     for r in rows:
@@ -203,35 +285,15 @@ def report(rows):
         mem = f"{r['bytes_per_particle']:.0f} B" if "bytes_per_particle" in r else ""
         lines.append(f"| {r['benchmark']} | {r['threads']} | {r['particles']:,} | {r.get('steps', '')} | "
                      f"{r['particle_steps_per_s'] / 1e6:.2f} M | {ns} | {mem} |")
-    lines.append("")
-    for t in (1, 2):
-        s, i = get("damBreakReference 2D", t), get("ideal force pass 2D", t)
-        if s and i:
-            lines.append(f"- {t} thread(s): solver at {100 * s['particle_steps_per_s'] / i['particle_steps_per_s']:.0f} % of the idealised force pass.")
-    l2, sw = get("damBreakReference 2D", 2), get("damBreakReference 2D in soilWaterSph", 2)
-    if l2 and sw:
-        lines.append(f"- Liquid-only dam break in soilWaterSph: {100 * (l2['particle_steps_per_s'] / sw['particle_steps_per_s'] - 1):+.1f} % time per step against liquidSph (target within 5 %).")
-    ws, ns = get("saturated soil layer (fixed skeleton)", 2), get("same liquid without soil", 2)
-    if ws and ns:
-        cost = lambda r: r["compute_s"] / r["steps"]
-        lines.append(f"- Fixed soil skeleton: {100 * (cost(ws) / cost(ns) - 1):+.0f} % time per step against the same liquid without soil (target at most +30 %).")
-    ms = get("saturated soil layer (moving skeleton)", 2)
-    if ms and ws:
-        cost = lambda r: r["compute_s"] / r["steps"]
-        lines.append(f"- Moving soil skeleton coupled with the water: {cost(ms) / cost(ws):.2f}x the time per step of the same layer with "
-                     f"skeleton fixed (target at most 2x).")
-    mx, db = get("stirred tank 2D (rotating paddle)", 2), get("dam break 2D, the stirred tank's particle count", 2)
-    if mx and db:
-        lines.append(f"- Stirred tank (a rotating paddle, {mx['particles']:,} liquid particles): {100 * mx['particle_steps_per_s'] / db['particle_steps_per_s']:.0f} % "
-                     f"of the particle-steps/s of a dam break with {db['particles']:,} (target at least 70 %).")
-    s1, s2 = get("damBreakReference 2D", 1), get("damBreakReference 2D", 2)
-    if s1 and s2:
-        lines.append(f"- 2 threads / 1 thread: {s2['particle_steps_per_s'] / s1['particle_steps_per_s']:.2f}x (target 1.8x).")
+    lines += ["", f"Ratios: the median over the {reps} rounds' pairs, with the spread (smallest to largest pair). "
+              "A target is met only when the whole spread meets it.", ""]
+    for text, st, form, kind, target in ratio_list:
+        tt = target_text(kind, target, form)
+        v = verdict(st, kind, target)
+        lines.append(f"- {text.format(fmt(st['median'], form))} (spread {fmt(st['lo'], form)} to {fmt(st['hi'], form)})"
+                     + (f"; {tt}: **{v}**" if tt else "") + ".")
     growth = [r for r in rows if r["benchmark"] == "cost growth 2D"]
     if growth:
-        base = growth[0]["compute_s"] / (growth[0]["steps"] * growth[0]["particles"])
-        lines.append("- Cost per step per particle, relative to N = %s: " % f"{growth[0]['particles']:,}" + ", ".join(
-            f"N = {g['particles']:,}: {g['compute_s'] / (g['steps'] * g['particles']) / base:.2f}" for g in growth) + " (target within 0.9-1.1).")
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
@@ -241,7 +303,7 @@ def report(rows):
         ax.set_ylabel("ns per particle-step")
         ax.set_ylim(bottom=0)
         ax.grid(alpha=0.3)
-        ax.set_title("Cost growth, 2D, 2 threads")
+        ax.set_title("Cost growth, 2D, 2 threads (median runs)")
         fig.tight_layout()
         fig.savefig(os.path.join(OUT, "scaling.png"), dpi=120)
         lines.append("")
@@ -260,4 +322,7 @@ if __name__ == "__main__":
         import accuracy
         accuracy.main(tuple(a for a in sys.argv[1:] if a in accuracy.CASES))
     else:
-        main("--full" in sys.argv[1:])
+        reps = next((int(a.split("=")[1]) for a in sys.argv[1:] if a.startswith("--repeats=")), 5)
+        if reps < 1:
+            sys.exit("benchmarks/run: --repeats=N needs N >= 1")
+        main("--full" in sys.argv[1:], reps)
