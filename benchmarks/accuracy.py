@@ -4,7 +4,9 @@ error in Z against Martin & Moyce), Poiseuille flow (L2 error against the
 analytic series) and the falling-head test (K error, JIS A 1218 evaluation),
 each at three resolutions, one curve per scheme choice; and the falling head
 at the real sand's K = 5.5e-5 m/s with the pressure-implicit seepageSph
-(issue 16), beside soilWaterSph's cost for the same run projected from 0.1 s of it.
+(issue 16), beside soilWaterSph's cost for the same run projected from 0.1 s of it;
+and the dry column collapse (issue 13): its toe's error against Bui et al.'s
+experiment at H/dp = 12, 25, 50.
 Called by `benchmarks/run --accuracy [dam break|Poiseuille|falling head ...]`:
 with case names, only those are rerun and the other rows are kept from the last
 accuracy.csv. Writes docs/benchmarks/accuracy.csv, accuracy.png and accuracy.md."""
@@ -19,15 +21,17 @@ import run as bench
 
 ROOT = bench.ROOT
 OUT = bench.OUT
-CASES = ("dam break", "Poiseuille", "falling head", "real-K falling head")
+CASES = ("dam break", "Poiseuille", "falling head", "real-K falling head", "column collapse")
 # Scheme choices: the kernel, and the density method (summation instead of the
 # continuity equation; the falling-head case has its own density model in the
 # soil, so it runs the kernels only). Precision: the solvers are double only.
 # Every choice is set explicitly: the tutorials' own defaults differ (the
 # Poiseuille tutorial runs the cubic spline with summation density).
 CONTINUITY = ("system/sphSchemes", "densityMethod", "continuity")
-SCHEMES = {"WendlandC2": ([("system/sphSchemes", "kernel", "WendlandC2"), CONTINUITY], CASES),
+SCHEMES = {"WendlandC2": ([("system/sphSchemes", "kernel", "WendlandC2"), CONTINUITY], CASES[:4]),
            "cubicSpline": ([("system/sphSchemes", "kernel", "cubicSpline"), CONTINUITY], CASES[:3]),
+           # The moving soil has one density method (continuity): the kernel only.
+           "WendlandC2 (soil)": ([("system/sphSchemes", "kernel", "WendlandC2")], ("column collapse",)),
            # Summation density only where there is no free surface: at one its kernel
            # deficit pulls the surface particles together (the dam break at
            # a/dp = 50 blew up at t = 0.5 s with it).
@@ -111,6 +115,30 @@ def falling_head_real_k(scheme, edits, n):
     return [implicit, projected]
 
 
+def column_collapse(scheme, edits, n):
+    """The columnCollapse tutorial (a dry column of Bui et al. 2008's aluminium bars,
+    issue 13) at H/dp = n, with that tutorial's own evaluation: the error of the
+    toe (where the deposit is 1 cm thick) against the experiment's, and the final
+    surface's largest gap from it (error2, in dp)."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("checkCollapse", os.path.join(ROOT, "tutorials/soilWaterSph/columnCollapse/checkCollapse.py"))
+    cc = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(cc)
+    dp = cc.H0 / n
+    case = bench.prepare(f"acc_collapse_{n}", os.path.join(ROOT, "tutorials/soilWaterSph/columnCollapse"),
+                         [("system/fillDict", "dp", repr(dp))] + edits)
+    bench.solve(case, 2, "soilWaterSph")
+    surf, _ = cc.experiment()
+    xs = np.arange(0.0, 0.58, 0.002)
+    exp_toe = cc.toe(xs, np.interp(xs, surf[:, 0], surf[:, 1], right=0.0), cc.TOE_HEIGHT)
+    p1 = cc.read_particles(os.path.join(case, cc.last_time(case), "solid"))
+    x, y = p1["position"][:, 0], p1["position"][:, 1]
+    body = (surf[:, 0] >= 0.02) & (surf[:, 0] <= 0.44)
+    gap = np.abs(cc.surface(x, y, dp, surf[body, 0]) - surf[body, 1]).max()
+    err = cc.toe(xs, cc.surface(x, y, dp, xs), cc.TOE_HEIGHT) / exp_toe - 1
+    return dict(case="column collapse", scheme=scheme, resolution=n, wall_s=wall(case, "soilWaterSph"), error=abs(err), error2=gap / dp)
+
+
 def main(only=()):
     rows = []
     path = os.path.join(OUT, "accuracy.csv")
@@ -132,8 +160,11 @@ def main(only=()):
         if run_("real-K falling head"):
             for n in (20, 40, 80):
                 rows += falling_head_real_k(scheme, edits, n); print(rows[-2:], flush=True)
+        if run_("column collapse"):
+            for n in (12, 25, 50):
+                rows.append(column_collapse(scheme, edits, n)); print(rows[-1], flush=True)
     order = list(SCHEMES) + ["seepageSph", "soilWaterSph (projected)"]
-    rows.sort(key=lambda r: (CASES.index(r["case"]) == 3, order.index(r["scheme"]), CASES.index(r["case"]), r["resolution"]))
+    rows.sort(key=lambda r: (CASES.index(r["case"]) >= 3, order.index(r["scheme"]), CASES.index(r["case"]), r["resolution"]))
     with open(os.path.join(OUT, "accuracy.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=["case", "scheme", "resolution", "wall_s", "error", "error2"])
         w.writeheader()
@@ -143,19 +174,22 @@ def main(only=()):
              "| case | scheme | resolution | wall time [s] | error |", "|---|---|---|---|---|"]
     for r in rows:
         e = (f"front speed {100 * r['error']:.1f} %, mean error in Z {100 * r['error2']:.1f} %" if r["case"] == "dam break"
+             else f"toe {100 * r['error']:.1f} %, surface within {r['error2']:.1f} dp" if r["case"] == "column collapse"
              else "not run: projected from 0.1 s of it" if r["error"] != r["error"]
              else f"K {100 * r['error']:.2f} %" if r["case"] == "real-K falling head"
              else f"K {100 * r['error']:.1f} %" if r["case"] == "falling head" else f"L2 {100 * r['error']:.2f} %")
-        lines.append(f"| {r['case']} | {r['scheme']} | {'a/dp' if r['case'] == 'dam break' else 'L/dp'} = {r['resolution']} | {r['wall_s']:.1f} | {e} |")
+        res = {"dam break": "a/dp", "column collapse": "H/dp"}.get(r["case"], "L/dp")
+        lines.append(f"| {r['case']} | {r['scheme']} | {res} = {r['resolution']} | {r['wall_s']:.1f} | {e} |")
     lines += ["", "![run time against error](accuracy.png)"]
     open(os.path.join(OUT, "accuracy.md"), "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, 4, figsize=(17, 3.8))
+    fig, axes = plt.subplots(1, 5, figsize=(21, 3.8))
     for ax, case, label in ((axes[0], "dam break", "front-speed error"), (axes[1], "Poiseuille", "L2 error"),
-                            (axes[2], "falling head", "|K/K_input - 1|"), (axes[3], "real-K falling head", "|K/K_input - 1|")):
+                            (axes[2], "falling head", "|K/K_input - 1|"), (axes[3], "real-K falling head", "|K/K_input - 1|"),
+                            (axes[4], "column collapse", "toe error against the experiment")):
         if case == "real-K falling head":
             for r in rows:
                 if r["case"] == case and r["scheme"] == "soilWaterSph (projected)":
@@ -171,7 +205,9 @@ def main(only=()):
             ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=scheme)
         ax.set_xlabel("wall time [s], 2 threads")
         ax.set_ylabel(label)
-        if case != "real-K falling head":
+        if case == "column collapse":
+            ax.set_title("dry column collapse (Bui et al. 2008)")
+        elif case != "real-K falling head":
             ax.set_title(case)
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=8, loc="upper right" if case == "real-K falling head" else "best")
