@@ -8,10 +8,10 @@
 // half kick solves dv/dt = a - beta v exactly: the step stays the CFL step.
 #include "sph/liquid/LiquidProperties.hpp"
 #include "sph/soil/CouplingLoops.hpp"
+#include "sph/soil/OutflowBuffer.hpp"
 #include "sph/soil/SoilLoops.hpp"
 #include "sph/soil/SoilProperties.hpp"
 #include "sph/solver/StepModel.hpp"
-
 
 #include <algorithm>
 #include <stdexcept>
@@ -301,7 +301,7 @@ private:
             Real* beta = L.field("dragRate").data();
             forThreadShares(static_cast<long>(L.size()), [&](long b, long e) { scaleDrag(L, beta, b, e); });
         }
-        markOutletBuffer(L);
+        buffer_.mark(L, box_);
         if (mobile_) soilNeighbours(p);
     }
 
@@ -314,62 +314,10 @@ private:
         for (long i = 0; i < N; ++i) exchange_.hs[i] = soilWidth(std::size_t(i));
     }
 
-    // The outflow buffer (constant/domain outflowBuffer): the liquid within it
-    // holds p = 0, the outlet's pressure, on the buffer's inner plane
-    // (outletPressures), at the rest density, and moves with the velocity of
-    // the liquid at its mirror point inside (a Shepard average over the liquid
-    // outside the buffer). The liquid at the outlet then
-    // keeps a full kernel support: without it the truncated support read as
-    // drained pores (theta < n, p floored at 0) over a kernel radius, half the
-    // sample at n = 0.1 (docs/theory.md).
-    bool inBuffer(std::size_t i) const { return !buffer_.empty() && buffer_[i]; }
-    void markOutletBuffer(const ParticleSet<D>& L) {
-        if (box_.outflowBuffer <= 0) return;
-        buffer_.assign(L.size(), 0);
-        mirror_.resize(L.size());
-        for (std::size_t i = 0; i < L.size(); ++i) buffer_[i] = box_.inOutflowBuffer(L.x[i], mirror_[i]);
-    }
-    // Shepard average of f over the liquid outside the buffer, at buffer particle i's mirror point.
-    template <class F, class T>
-    void atMirror(const ParticleSet<D>& L, std::size_t i, F&& f, T& out) const {
-        Real sumW = 0;
-        T sum = out * Real(0);
-        const Real hi = w_.h[i];
-        liqCells_.forNeighbours(mirror_[i], L.x, K::supportFactor * Real(0.5) * (hi + hMax_), [&](std::uint32_t j, const Vec<D>&, Real r2) {
-            if (buffer_[j]) return;
-            const Real h = Real(0.5) * (hi + w_.h[j]);
-            if (r2 >= K::supportFactor * K::supportFactor * h * h) return;
-            const Real W = L.m[j] / L.rho[j] * K::W(std::sqrt(r2), h);
-            sumW += W;
-            sum += W * f(j);
-        });
-        if (sumW > 0) out = sum / sumW;  // none found: keep the value
-    }
-    // In place: a buffer particle reads only the liquid outside the buffer.
-    void outletVelocities(ParticleSet<D>& L) {
-        if (buffer_.empty()) return;
-        const long N = static_cast<long>(L.size());
-#pragma omp parallel for schedule(static)
-        for (long i = 0; i < N; ++i)
-            if (buffer_[i]) atMirror(L, i, [&](std::uint32_t j) { return L.v[j]; }, L.v[i]);
-    }
-    // p = 0 at the buffer's inner plane: a buffer particle takes minus the
-    // pressure at its mirror point, so a linear pressure profile runs on through
-    // the plane (a flat p = 0 in the buffer cut the gradient over the last
-    // kernel radius: K 2-4 % low). Its density is the rest density: the
-    // volumes m/rho of the sums tile space.
-    void outletPressures(ParticleSet<D>& L) {
-        if (buffer_.empty()) return;
-        const long N = static_cast<long>(L.size());
-#pragma omp parallel for schedule(static)
-        for (long i = 0; i < N; ++i) {
-            if (!buffer_[i]) continue;
-            Real pm = 0;
-            atMirror(L, i, [&](std::uint32_t j) { return L.p[j]; }, pm);
-            L.p[i] = -pm;
-            L.rho[i] = w_.nEff[i] * lp_.rho0;
-        }
-    }
+    // The outflow buffer (OutflowBuffer.hpp): its liquid is moved by the flow at its mirror points.
+    bool inBuffer(std::size_t i) const { return buffer_.contains(i); }
+    void outletVelocities(ParticleSet<D>& L) { buffer_.velocities(L, liqCells_, w_.h, hMax_); }
+    void outletPressures(ParticleSet<D>& L) { buffer_.pressures(L, liqCells_, w_.h, hMax_, w_.nEff, lp_.rho0); }
 
     void neighbourSearch(Particles<D>& p, long index, bool reorder) {
         typename Timers::Scope t(this->timers_, "neighbour search");
@@ -582,8 +530,7 @@ private:
     std::vector<Real> suction_;  // S per liquid particle (partly saturated soil only)
     std::vector<Real> Theta_;    // normalised water content (partly saturated soil only)
     std::vector<Real> intrinsic_;  // the EOS's input density (partly saturated soil only)
-    std::vector<char> buffer_;   // 1: in the outflow buffer (empty without one)
-    std::vector<Vec<D>> mirror_; // where a buffer particle reads its velocity
+    soil::OutflowBuffer<D, K> buffer_;
     soil::SoilDensityParams<D> dens_;
     soil::SoilMomentumParams<D> mom_;
 };
