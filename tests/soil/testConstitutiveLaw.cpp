@@ -5,6 +5,7 @@
 #include "sph/dictionary/Dictionary.hpp"
 #include "sph/dictionary/InputError.hpp"
 #include "sph/soil/ConstitutiveLaw.hpp"
+#include "../support/ErrorOf.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -139,14 +140,7 @@ TEST_CASE("constitutive laws: the Jaumann rate turns a stress with the material 
 }
 
 TEST_CASE("constitutive laws: bad entries name the keyword", "[soil][constitutive][input]") {
-    auto err = [](const std::string& text) {
-        try {
-            law(text);
-        } catch (const InputError& e) {
-            return std::string(e.what());
-        }
-        return std::string();
-    };
+    auto err = [](const std::string& text) { return std::string(testsupport::errorOf([&] { law(text); }).what()); };
     CHECK_THAT(err("type MohrCoulomb; E 1e7; nu 0.3;"), Contains("DruckerPrager") && Contains("linearElastic"));
     CHECK_THAT(err("type DruckerPrager; E 1e7; nu 0.3; phi 30; c 0; psi 35;"), Contains("psi") && Contains("must not exceed"));
     CHECK_THAT(err("type DruckerPrager; E 1e7; nu 0.5; phi 30; c 0;"), Contains("nu"));

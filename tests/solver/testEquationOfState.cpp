@@ -3,6 +3,7 @@
 // constant/liquidProperties selects a type (with the Tait shorthand kept).
 #include "sph/dictionary/Dictionary.hpp"
 #include "sph/dictionary/InputError.hpp"
+#include "../support/ErrorOf.hpp"
 #include "sph/liquid/LiquidProperties.hpp"
 
 #include <catch2/catch.hpp>
@@ -17,14 +18,7 @@ namespace {
 
 LiquidProperties readLp(const std::string& text) { return LiquidProperties::read(Dictionary::fromString(text, "liquidProperties")); }
 
-std::string errorOf(const std::string& text) {
-    try {
-        readLp(text);
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
-}
+std::string errorOf(const std::string& text) { return testsupport::errorOf([&] { readLp(text); }).what(); }
 
 }  // namespace
 

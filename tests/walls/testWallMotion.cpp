@@ -4,6 +4,7 @@
 #include "sph/dictionary/Dictionary.hpp"
 #include "sph/dictionary/InputError.hpp"
 #include "sph/walls/WallMotion.hpp"
+#include "../support/ErrorOf.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -84,14 +85,7 @@ TEST_CASE("wall motions: velocities and accelerations are the derivatives of the
 }
 
 TEST_CASE("wall motions: wrong entries name the keyword and the valid choices", "[walls][input]") {
-    auto err = [](const std::string& text) {
-        try {
-            motion<2>(text);
-        } catch (const InputError& e) {
-            return std::string(e.what());
-        }
-        return std::string();
-    };
+    auto err = [](const std::string& text) { return std::string(testsupport::errorOf([&] { motion<2>(text); }).what()); };
     CHECK_THAT(err("type spinning; omega 1;"), Contains("fixed") && Contains("multiMotion") && Contains("rotating") && Contains("translating"));
     CHECK_THAT(err("type rotating; origin (0 0); omega 1; omegaTable ((0 1));"), Contains("exactly one of 'omega'"));
     CHECK_THAT(err("type rotating; origin (0 0);"), Contains("exactly one of 'omega'"));
