@@ -110,12 +110,13 @@ public:
             kickDrift(L, box_, dt, rep, /*kick=*/false, &L.field("pondWater"));  // the pond water alone
         }
         if (rep.nonFinite) return;
+        bool current;
         {
             Timers::Scope sc(this->timers_, "geometry");
             geo_.update(p);
-            intoSoil(L, rep);
+            current = intoSoil(L, rep) == 0;  // nothing removed: the geometry holds for the solve
         }
-        solve(p, false);
+        solve(p, false, current);
     }
 
     void setMaxCo(Real c) { maxCo_ = c; }
@@ -128,7 +129,7 @@ private:
     // Pond water that has entered the soil (more than half its support soil)
     // joins the saturated pore water, so the same volume leaves at the outflow:
     // it is removed and counted as outflow.
-    void intoSoil(ParticleSet<D>& L, StepReport<D>& rep) {
+    std::size_t intoSoil(ParticleSet<D>& L, StepReport<D>& rep) {
         const auto& pond = L.field("pondWater");
         std::vector<char> entered(L.size(), 0);
         std::size_t count = 0;
@@ -136,12 +137,14 @@ private:
         if (count) L.erase(entered);
         absorbed_ += count;
         rep.outflow += count;
+        return count;
     }
 
-    void solve(Particles<D>& p, bool keepState) {
+    // geometryCurrent: geo_.update(p) has run on these particles already.
+    void solve(Particles<D>& p, bool keepState, bool geometryCurrent = false) {
         auto& L = p.liquid;
         const std::size_t N = L.size();
-        {
+        if (!geometryCurrent) {
             Timers::Scope sc(this->timers_, "geometry");
             geo_.update(p);
         }
