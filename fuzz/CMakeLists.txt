@@ -29,7 +29,8 @@ add_link_options(${SAN} -fsanitize=fuzzer)
 include_directories(${CMAKE_CURRENT_SOURCE_DIR}/../libraries)
 link_libraries(Eigen3::Eigen)
 
-set(DICTIONARY ${LIB}/dictionary/Tokenizer.cpp ${LIB}/dictionary/Dictionary.cpp targets/Scratch.cpp)
+set(DICTIONARY ${LIB}/dictionary/Tokenizer.cpp ${LIB}/dictionary/Dictionary.cpp ${LIB}/dictionary/DictionaryParser.cpp
+    ${LIB}/dictionary/DictionaryAccess.cpp targets/Scratch.cpp)
 add_executable(fuzzDictionary targets/Dictionary.cpp ${DICTIONARY})
 add_executable(fuzzParticleFile targets/ParticleFile.cpp ${LIB}/io/ParticleFile.cpp ${DICTIONARY})
 add_executable(fuzzTimeFile targets/TimeFile.cpp ${LIB}/time/TimeState.cpp ${DICTIONARY})
