@@ -15,6 +15,8 @@ add_library(sphCore SHARED
     sph/io/VtkWriter.cpp
     sph/liquid/EquationOfState.cpp
     sph/liquid/LiquidProperties.cpp
+    sph/parallel/Decomposition.cpp
+    sph/parallel/Pstream.cpp
     sph/seepage/HeadSolver.cpp
     sph/seepage/SeepageControls.cpp
     sph/seepage/SeepageSolver.cpp
@@ -54,8 +56,22 @@ target_compile_options(sphCore PRIVATE -Wall -Wextra)
 target_precompile_headers(sphCore PRIVATE <Eigen/Core> <vector> <string> <map> <memory> <functional> <sstream>)
 add_subdirectory(sph/geometry)
 
-set_target_properties(sphDictionary sphCore sphGeometry PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
-install(TARGETS sphDictionary sphCore sphGeometry EXPORT soilSPHTargets
+# The solvers' -parallel (issue 17): MPI where CMake finds it (OpenMPI from
+# Debian), else a stub that refuses -parallel; the core never includes MPI.
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  add_library(sphParallel SHARED sph/parallel/MpiCommunicator.cpp)
+  target_link_libraries(sphParallel PUBLIC sphCore PRIVATE MPI::MPI_CXX)
+  message(STATUS "soilSPH: MPI found: the solvers take -parallel")
+else()
+  add_library(sphParallel SHARED sph/parallel/NoMpi.cpp)
+  target_link_libraries(sphParallel PUBLIC sphCore)
+  message(STATUS "soilSPH: no MPI: the solvers refuse -parallel")
+endif()
+set(SOILSPH_HAVE_MPI ${MPI_CXX_FOUND} PARENT_SCOPE)
+
+set_target_properties(sphDictionary sphCore sphGeometry sphParallel PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+install(TARGETS sphDictionary sphCore sphGeometry sphParallel EXPORT soilSPHTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY sph DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")

@@ -1,2 +1,2 @@
 add_executable(liquidSph liquidSph.cpp)
-target_link_libraries(liquidSph PRIVATE sphCore)
+target_link_libraries(liquidSph PRIVATE sphCore sphParallel)

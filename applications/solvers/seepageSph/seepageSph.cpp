@@ -9,8 +9,10 @@ int main(int argc, char** argv) {
             "water above it. Each step solves div(K grad H) = 0 for the head (conjugate gradient) and moves the water\n"
             "with the pore velocity; the step follows the flow, not a speed of sound.\n"
             "Reads system/controlDict, system/sphSchemes (kernel, smoothingLength), system/sphSolution (optional),\n"
-            "constant/liquidProperties (rho0), constant/g, constant/soilProperties and the particles of the start time folder.");
+            "constant/liquidProperties (rho0), constant/g, constant/soilProperties and the particles of the start time folder.",
+            sph::parallelOption());
         if (!args) return 0;
+        sph::refuseParallel(*args, "seepageSph");
         return sph::runSeepageSolver("seepageSph", *args);
     });
 }

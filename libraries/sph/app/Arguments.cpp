@@ -1,6 +1,7 @@
 #include "sph/app/Arguments.hpp"
 
 #include "sph/dictionary/InputError.hpp"
+#include "sph/parallel/Pstream.hpp"
 
 #include <filesystem>
 #include <iostream>
@@ -38,17 +39,35 @@ std::optional<AppArguments> parseArguments(int argc, char** argv, const std::str
     return a;
 }
 
+po::options_description parallelOption() {
+    po::options_description o("Parallel");
+    o.add_options()("parallel", "run in parallel under mpirun, on the processorN folders that decomposeCase wrote");
+    return o;
+}
+
+void refuseParallel(const AppArguments& args, const std::string& application) {
+    if (args.vm.count("parallel"))
+        throw InputError(application + " -parallel: only liquidSph runs in parallel so far (the soil's halo is not built, issue 17); "
+                         "run " + application + " without -parallel");
+}
+
+namespace {
+// In a parallel run an error on one process must end all of them (the others
+// would wait in the next exchange); each names its processor.
+int fail(const char* what) {
+    std::cout << std::flush;
+    const std::string who = Pstream::parallel() ? " (processor" + std::to_string(Pstream::rank()) + ")" : "";
+    std::cerr << "\n--> soilSPH FATAL ERROR" << who << "\n    " << what << "\n\n" << std::flush;
+    if (Pstream::parallel()) Pstream::comm().abort(1);
+    return 1;
+}
+}  // namespace
+
 int guardedMain(const std::function<int()>& body) {
     try {
         return body();
-    } catch (const InputError& e) {
-        std::cout << std::flush;
-        std::cerr << "\n--> soilSPH FATAL ERROR\n    " << e.what() << "\n\n";
-        return 1;
     } catch (const std::exception& e) {
-        std::cout << std::flush;
-        std::cerr << "\n--> soilSPH FATAL ERROR\n    " << e.what() << "\n\n";
-        return 1;
+        return fail(e.what());
     }
 }
 

@@ -21,6 +21,11 @@ std::optional<AppArguments> parseArguments(int argc, char** argv, const std::str
                                                boost::program_options::options_description(),
                                            const boost::program_options::positional_options_description* positional = nullptr);
 
+// The solvers' -parallel option (run under mpirun on a decomposed case).
+boost::program_options::options_description parallelOption();
+// For a solver without a parallel path: fails clearly when -parallel was given.
+void refuseParallel(const AppArguments& args, const std::string& application);
+
 // Runs `body`, turning any error into one clear message and a non-zero exit code.
 int guardedMain(const std::function<int()>& body);
 

@@ -43,6 +43,8 @@ public:
     // Whether to sample now (after a step ending at t with index, or at a solver write).
     bool due(double t, long index, bool writeTime);
     virtual void execute(const SampleContext<D>& ctx, double t) = 0;
+    // Whether execute reads ctx.wallLoads (a parallel run sums them over the processes first).
+    virtual bool usesWallLoads() const { return false; }
 
 protected:
     // Opens postProcessing/<name>/<startTime>/<file> and writes the header line(s) once.

@@ -121,7 +121,8 @@ void liquidAcceleration(ParticleSet<D>& liq, const VerletList<D>& liqPairs, cons
 
 // The force the liquid puts on each wall particle: minus the sum of m_i times
 // each pair's term of liquidAcceleration (the same pairs, from the wall's side).
-// Only a wallForces function object asks for it.
+// Only a wallForces function object asks for it. In a parallel run each
+// process counts its own liquid (the ghosts are gone between steps).
 template <int D, class K, Viscosity Visc>
 std::vector<Vec<D>> wallPairForces(const ParticleSet<D>& liq, const ParticleSet<D>& wall, const std::vector<Real>& wallVolume,
                                    const CrossList<D>& wallLiquid, const K& kernel, const MomentumParams<D>& prm) {
@@ -130,7 +131,7 @@ std::vector<Vec<D>> wallPairForces(const ParticleSet<D>& liq, const ParticleSet<
 #pragma omp parallel for schedule(static)
     for (long j = 0; j < N; ++j) {
         Vec<D> sum = Vec<D>::Zero();
-        wallLiquid.forEach(j, wall.x, liq.x, [&](std::uint32_t i, const Vec<D>& xji, Real r2) {
+        wallLiquid.forEachPresent(j, wall.x, liq.x, [&](std::uint32_t i, const Vec<D>& xji, Real r2) {
             const Real rhoi = liq.rho[i];
             const MomentumPair<D, K, Visc> pair(kernel, prm, liq.v[i], rhoi, liq.p[i] / (rhoi * rhoi));
             sum -= liq.m[i] * wallPairTerm(pair, wall, wallVolume, std::uint32_t(j), Vec<D>(-xji), r2);

@@ -88,6 +88,20 @@ public:
         }
     }
 
+    // The same, skipping targets at or beyond targets.size(): a parallel run's
+    // ghosts, listed at the build and dropped between steps.
+    template <class F>
+    void forEachPresent(std::size_t i, const std::vector<Vec<D>>& queries, const std::vector<Vec<D>>& targets, F&& f) const {
+        const Vec<D> xi = queries[i];
+        const std::size_t n = targets.size();
+        for (std::size_t k = offset_[i], e = offset_[i + 1]; k < e; ++k) {
+            const std::uint32_t j = entry_[k].j;
+            if (j >= n) continue;
+            const Vec<D> xij = images_.any() ? Vec<D>(xi - targets[j] - images_.shift(entry_[k].image)) : Vec<D>(xi - targets[j]);
+            f(j, xij, xij.squaredNorm());
+        }
+    }
+
 private:
     struct Entry {
         std::uint32_t j;

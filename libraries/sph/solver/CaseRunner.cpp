@@ -5,6 +5,8 @@
 #include "sph/functionObjects/FunctionObject.hpp"
 #include "sph/io/ParticleFile.hpp"
 #include "sph/io/VtkWriter.hpp"
+#include "sph/parallel/ParallelParticles.hpp"
+#include "sph/parallel/Pstream.hpp"
 #include "sph/time/TimeState.hpp"
 
 #include <omp.h>
@@ -69,6 +71,18 @@ std::string fmtSeconds(double s) {
     return o.str();
 }
 
+// The smallest stable step over the processes, with the limit that set it.
+StepLimit globalLimit(const StepLimit& mine) {
+    static const char* const names[] = {"acoustic", "viscous", "force", "soil P-wave"};
+    double code = -1;
+    for (int k = 0; k < 4; ++k) if (std::string(mine.limiter) == names[k]) code = k;
+    const auto all = Pstream::comm().allGather({mine.dt, code});
+    StepLimit lim = mine;
+    for (std::size_t r = 0; r < all.size(); r += 2)
+        if (all[r] < lim.dt) lim = {all[r], all[r + 1] >= 0 ? names[int(all[r + 1])] : "another process's limit"};
+    return lim;
+}
+
 }  // namespace
 
 template <int D>
@@ -94,6 +108,7 @@ Box<D> readDomain(const std::string& caseDir, const Particles<D>& p, Real h) {
     Vec<D> lo = Vec<D>::Constant(1e300), hi = Vec<D>::Constant(-1e300);
     for (Phase ph : allPhases)
         for (const auto& x : p[ph].x) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
+    for (int k = 0; k < D; ++k) { lo[k] = Pstream::min(lo[k]); hi[k] = Pstream::max(hi[k]); }  // a parallel run's whole
     if (fs::exists(f)) {
         const Dictionary d = Dictionary::fromFile(f);
         d.checkKeys({"min", "max", "periodic", "outflow", "outflowBuffer"});
@@ -146,9 +161,12 @@ void rejectOutflowBuffer(const std::string& caseDir, const std::string& why) {
 
 int caseDimension(const std::string& caseDir, const TimeControl& tc, std::string& startFolder) {
     double t0 = 0;
-    startFolder = findStartFolder(caseDir, tc, t0);
+    const std::string root = Pstream::timeRoot(caseDir);
+    if (!fs::is_directory(root))
+        throw InputError("a parallel run reads " + root + ": decompose the case first (decomposeCase -case " + caseDir + ")", root, 0);
+    startFolder = findStartFolder(root, tc, t0);
     for (Phase ph : allPhases) {
-        const std::string f = caseDir + "/" + startFolder + "/" + phaseName(ph);
+        const std::string f = root + "/" + startFolder + "/" + phaseName(ph);
         if (fs::exists(f)) return readParticleHeader(f).dimension;
     }
     throw InputError("time folder holds no particle file", caseDir + "/" + startFolder, 0);
@@ -172,22 +190,35 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
     if (tc.application != opt.application)
         std::cout << "Warning: controlDict names application '" << tc.application << "', running " << opt.application << "\n";
 
+    // Time folders: the case's, or in a parallel run this process's processor<rank>.
+    const bool parallel = Pstream::parallel();
+    const std::string root = Pstream::timeRoot(caseDir);
     double folderTime = 0;
-    const std::string startName = findStartFolder(caseDir, tc, folderTime);
+    const std::string startName = findStartFolder(root, tc, folderTime);
     // Refuse to overwrite results of an earlier run (remove them with sphListTimes -rm).
-    for (const auto& [t, n] : listTimeFolders(caseDir))
+    for (const auto& [t, n] : listTimeFolders(root))
         if (t > folderTime)
             throw InputError("time folder '" + n + "' is later than the start time " + startName +
                              " and would be overwritten; remove it (sphListTimes -case " + caseDir +
                              " -rm) or use startFrom latestTime", caseDir + "/system/controlDict", controlDict.lineOf("startFrom"));
 
     Particles<D> p;
-    TimeState ts = readTimeState(caseDir + "/" + startName, folderTime);
-    const Real dp = readTimeFolder<D>(caseDir + "/" + startName, p);
-    checkPhases(caseDir + "/" + startName, ts);
+    TimeState ts = readTimeState(root + "/" + startName, folderTime);
+    const Real dp = readTimeFolder<D>(root + "/" + startName, p);
+    checkPhases(root + "/" + startName, ts);
+    if (parallel) replicateWalls(p.wall);  // every process keeps every wall
     if (ts.value >= tc.endTime)
         throw InputError("start time " + startName + " is not before endTime " + tc.timeName(tc.endTime), caseDir + "/system/controlDict", controlDict.lineOf("endTime"));
     auto model = factory(caseDir, dp, p, tc);
+    const std::string savedCuts = root + "/" + startName + "/decomposition";
+    if (parallel && fs::exists(savedCuts)) {
+        const auto d = Decomposition<D>::read(savedCuts, model->domain());
+        if (d.parts() != Pstream::nProcs())
+            throw InputError("the run was decomposed into " + std::to_string(d.parts()) + " subdomains, mpirun started " +
+                             std::to_string(Pstream::nProcs()) + " processes", savedCuts, 0);
+        model->resumeDecomposition(d);
+    }
+    auto global = [&](double v) { return parallel ? Pstream::sum(v) : v; };
 
     std::vector<std::unique_ptr<FunctionObject<D>>> fos =
         makeFunctionObjects<D>(controlDict.subDictPtr("functions"), caseDir, startName);
@@ -201,10 +232,11 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
               << "Exec   : " << opt.commandLine << "\n"
               << "Date   : " << isoNow() << "\n"
               << "Case   : " << fs::absolute(caseDir).lexically_normal().string() << "\n"
-              << "Threads: " << omp_get_max_threads() << " (OpenMP)\n\n"
+              << "Threads: " << omp_get_max_threads() << " (OpenMP)"
+              << (parallel ? " per process, " + std::to_string(Pstream::nProcs()) + " processes (" + Pstream::comm().name() + ")" : "") << "\n\n"
               << "Starting from time " << startName << (ts.fromSolver ? " (restart)" : " (initial state)") << "\n"
-              << "Dimension " << D << "D; particles: liquid " << p.liquid.size() << ", solid " << p.solid.size()
-              << ", wall " << p.wall.size() << "\n"
+              << "Dimension " << D << "D; particles: liquid " << global(double(p.liquid.size())) << ", solid "
+              << global(double(p.solid.size())) << ", wall " << p.wall.size() << "\n"
               << "dp = " << dp << " m, h = " << model->h() << " m\n"
               << "Schemes: " << model->describe() << "\n";
     const Box<D>& box = model->domain();
@@ -225,27 +257,57 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
     int written = 0;
     Timers& timers = model->timers();
 
-    auto ctx = [&]() {
-        return SampleContext<D>{p, model->h(), model->kernelRadius(), dp, model->rho0(), model->gravity(), model->kernelValue(),
-                                [&]() { return model->wallLoads(p, t); }};
+    auto ctx = [&](const Particles<D>& q, std::function<std::vector<BodyLoad<D>>()> loads) {
+        return SampleContext<D>{q, model->h(), model->kernelRadius(), dp, model->rho0(), model->gravity(), model->kernelValue(), loads};
+    };
+    // The function objects due now. In parallel they run on the master, on
+    // the gathered particles, with the wall loads summed over the processes.
+    auto runFunctionObjects = [&](bool atWrite) {
+        std::vector<FunctionObject<D>*> due;
+        bool loads = false;
+        for (auto& fo : fos)
+            if (fo->due(t, index, atWrite)) { due.push_back(fo.get()); loads |= fo->usesWallLoads(); }
+        if (due.empty()) return;
+        Timers::Scope sc(timers, "function objects");
+        if (!parallel) {
+            for (auto* fo : due) fo->execute(ctx(p, [&]() { return model->wallLoads(p, t); }), t);
+            return;
+        }
+        std::vector<BodyLoad<D>> summed;
+        if (loads) summed = model->wallLoads(p, t);
+        const Particles<D> all = gatherOnMaster(p);
+        if (Pstream::master())
+            for (auto* fo : due) fo->execute(ctx(all, [&]() { return summed; }), t);
+    };
+    // One legacy VTK file per written time, of the whole run (gathered on the master in parallel).
+    auto writeVtkOf = [&](const std::string& path, const std::string& title) {
+        if (!parallel) { writeVtk<D>(path, p, tc.binary, title); return; }
+        Particles<D> all = gatherOnMaster(p);
+        if (Pstream::master()) writeVtk<D>(path, all, tc.binary, title);
     };
     auto writeVtkNow = [&]() {
         const std::string file = caseName + "_" + std::to_string(series.nextIndex()) + ".vtk";
-        writeVtk<D>(caseDir + "/VTK/" + file, p, tc.binary, caseName + " time " + tc.timeName(t));
-        series.add(file, t);
+        writeVtkOf(caseDir + "/VTK/" + file, caseName + " time " + tc.timeName(t));
+        if (Pstream::master()) series.add(file, t);
     };
     auto writeTime = [&]() {
         Timers::Scope sc(timers, "output");
         const std::string name = tc.timeName(t);
-        const std::string tmp = caseDir + "/." + name + ".writing";
+        const std::string tmp = root + "/." + name + ".writing";
         fs::remove_all(tmp);
         fs::create_directories(tmp);
         std::string phases;
-        for (Phase ph : allPhases)
-            if (!p[ph].empty()) {
-                writeParticleFile<D>(tmp + "/" + phaseName(ph), p[ph], dp, tc.binary);
-                phases += std::string(phases.empty() ? "" : " ") + phaseName(ph);
-            }
+        // A process writes its own liquid and soil, the walls in its box, and the cuts that a restart resumes.
+        const Decomposition<D>* dec = parallel ? model->decomposition() : nullptr;
+        ParticleSet<D> walls = dec ? ownedWalls(p.wall, *dec) : ParticleSet<D>(Phase::wall);
+        for (Phase ph : allPhases) {
+            ParticleSet<D>& set = dec && ph == Phase::wall ? walls : p[ph];
+            // A phase the run has is written by every process, also where its share is empty.
+            if (set.empty() && !(parallel && global(double(p[ph].size())) > 0)) continue;
+            writeParticleFile<D>(tmp + "/" + phaseName(ph), set, dp, tc.binary);
+            phases += std::string(phases.empty() ? "" : " ") + phaseName(ph);
+        }
+        if (dec) std::ofstream(tmp + "/decomposition") << dec->write();
         {
             std::ofstream tf(tmp + "/time");
             tf << "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       dictionary;\n    object      time;\n}\n"
@@ -254,16 +316,16 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
                << ";\nphases      (" << phases << ");\n";
         }
         // Rename last so a crash mid-write never leaves a half time folder.
-        fs::remove_all(caseDir + "/" + name);
-        fs::rename(tmp, caseDir + "/" + name);
+        fs::remove_all(root + "/" + name);
+        fs::rename(tmp, root + "/" + name);
         writeVtkNow();
         ++written;
         if (tc.purgeWrite > 0) {
-            auto times = listTimeFolders(caseDir);
+            auto times = listTimeFolders(root);
             // Keep the initial folder and the newest purgeWrite solver folders.
             std::vector<std::pair<double, std::string>> solverTimes;
-            for (auto& e : times) if (fs::exists(caseDir + "/" + e.second + "/time")) solverTimes.push_back(e);
-            for (std::size_t k = 0; k + tc.purgeWrite < solverTimes.size(); ++k) fs::remove_all(caseDir + "/" + solverTimes[k].second);
+            for (auto& e : times) if (fs::exists(root + "/" + e.second + "/time")) solverTimes.push_back(e);
+            for (std::size_t k = 0; k + tc.purgeWrite < solverTimes.size(); ++k) fs::remove_all(root + "/" + solverTimes[k].second);
         }
     };
     auto densityRange = [&]() {
@@ -274,12 +336,13 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
             lo = std::min(lo, m.rho[i]); hi = std::max(hi, m.rho[i]);
             vmax = std::max(vmax, m.v[i].norm());
         }
+        if (parallel) { lo = Pstream::min(lo); hi = Pstream::max(hi); vmax = Pstream::max(vmax); }
         return std::array<Real, 3>{lo / model->rho0(), hi / model->rho0(), vmax};
     };
 
     // Initial VTK frame so the series starts at the start time.
     if (!ts.fromSolver || series.nextIndex() == 0) writeVtkNow();
-    for (auto& fo : fos) if (fo->due(t, index, true)) fo->execute(ctx(), t);
+    runFunctionObjects(true);
 
     std::cout << "Starting time loop\n\n";
     double nextWrite = tc.writeControl == TimeControl::WriteControl::timeStep ? 0 : tc.nextWriteTime(t);
@@ -289,6 +352,7 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
     bool collapsed = false;
     while (t < tc.endTime - tEps) {
         lim = model->stableStep(p);
+        if (parallel) lim = globalLimit(lim);
         double dt = tc.adjustTimeStep ? std::min<double>(lim.dt, tc.maxDeltaT) : tc.deltaT;
         if (firstDt == 0) firstDt = dt;
         // A step collapsed far below the first one means a blow-up in progress
@@ -307,39 +371,50 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
         ++index;
         t = tNext;
         dtLast = dt;
-        outflowTotal += double(rep.outflow);
+        // What every process must agree on after a step: outflow, losses, blow-up, a stop signal.
+        double outflowNow = double(rep.outflow), lostNow = double(rep.lost.size()), badNow = rep.nonFinite ? 1 : 0;
+        bool stopNow = stopSignal != 0;
+        if (parallel) {
+            double v[4] = {outflowNow, lostNow, badNow, stopNow ? 1.0 : 0.0};
+            Pstream::comm().allReduce(v, 4, Communicator::Op::sum);
+            outflowNow = v[0]; lostNow = v[1]; badNow = v[2]; stopNow = v[3] > 0;
+        }
+        outflowTotal += outflowNow;
 
-        if (rep.nonFinite || !rep.lost.empty() || collapsed) {
-            if (!rep.lost.empty()) {
-                lostTotal += double(rep.lost.size());
-                writeVtk<D>(caseDir + "/VTK/" + caseName + "_lost_" + std::to_string(index) + ".vtk", rep.lost, false, "lost particles");
-            }
-            if (rep.nonFinite || collapsed || lostTotal > maxLostFraction * double(N0)) {
+        if (badNow > 0 || lostNow > 0 || collapsed) {
+            const std::string lostFile = caseName + "_lost_" + std::to_string(index) +
+                                         (parallel ? "_processor" + std::to_string(Pstream::rank()) : "") + ".vtk";
+            if (!rep.lost.empty()) writeVtk<D>(caseDir + "/VTK/" + lostFile, rep.lost, false, "lost particles");
+            lostTotal += lostNow;
+            if (badNow > 0 || collapsed || lostTotal > maxLostFraction * double(N0)) {
                 std::ostringstream why;
                 if (collapsed)
                     why << "the time step collapsed to " << dt << " s (limited by " << lim.limiter << "), below 1/1000 of the first step "
                         << firstDt << " s";
                 else if (rep.nonFinite)
                     why << "non-finite position or velocity of particle " << rep.badId << " near (" << rep.badPosition.transpose() << ")";
-                else
+                else if (!rep.lost.empty())
                     why << rep.lost.size() << " " << phaseName(rep.lost.phase) << " particle(s) left the domain (first id " << rep.lost.id.front()
-                        << " at (" << rep.lost.x.front().transpose() << ")); see VTK/" << caseName << "_lost_" << index << ".vtk";
-                const auto times = listTimeFolders(caseDir);
+                        << " at (" << rep.lost.x.front().transpose() << ")); see VTK/" << lostFile;
+                std::string reason = why.str();
+                if (parallel)  // the master reports the first process's reason
+                    for (const auto& b : Pstream::comm().allGatherBytes(Bytes(reason.begin(), reason.end())))
+                        if (!b.empty()) { reason.assign(b.begin(), b.end()); break; }
+                const auto times = listTimeFolders(root);
                 std::cout << "\n--> soilSPH FATAL: simulation blew up\n"
                           << "    Time = " << tc.timeName(t) << ", step " << index << ", deltaT = " << dt << " (" << (tc.adjustTimeStep ? lim.limiter : "fixed deltaT") << ")\n"
-                          << "    Reason: " << why.str() << "\n"
+                          << "    Reason: " << reason << "\n"
                           << "    Last good time folder kept: " << (times.empty() ? "none" : times.back().second) << "\n"
                           << "    Try a smaller maxCo, a higher c0, or check walls and the domain.\n";
-                writeVtk<D>(caseDir + "/VTK/" + caseName + "_blowup.vtk", p, false, "state at blow-up");
+                writeVtkOf(caseDir + "/VTK/" + caseName + "_blowup.vtk", "state at blow-up");
                 std::cout << "    State at blow-up written to VTK/" << caseName << "_blowup.vtk\n" << std::flush;
                 return 2;
             }
         }
 
-        for (auto& fo : fos)
-            if (fo->due(t, index, false)) { Timers::Scope sc(timers, "function objects"); fo->execute(ctx(), t); }
+        runFunctionObjects(false);
 
-        const bool stop = stopSignal != 0;
+        const bool stop = stopNow;
         bool writeNow = stop || t >= tc.endTime - tEps;
         if (tc.writeControl == TimeControl::WriteControl::timeStep) writeNow |= index % long(tc.writeInterval) == 0;
         else writeNow |= t >= nextWrite - tEps;
@@ -354,7 +429,7 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
         }
         if (writeNow) {
             writeTime();
-            for (auto& fo : fos) if (fo->due(t, index, true)) fo->execute(ctx(), t);
+            runFunctionObjects(true);
             const double wall = std::chrono::duration<double>(clock::now() - wallStart).count();
             const double frac = (t - ts.value) / (tc.endTime - ts.value);
             const auto r = densityRange();
@@ -384,7 +459,7 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
     const double steps = double(index - ts.index);
     std::cout << "    " << std::left << std::setw(20) << "other" << std::right << std::fixed << std::setprecision(2) << std::setw(10)
               << wall - accounted << " s\n" << std::defaultfloat
-              << "Steps " << long(steps) << ", particle-steps/s " << (wall > 0 ? steps * double(model->integrated(p)) / wall : 0) << "\n"
+              << "Steps " << long(steps) << ", particle-steps/s " << (wall > 0 ? steps * global(double(model->integrated(p))) / wall : 0) << "\n"
               << model->statistics()
               << "Peak memory " << std::fixed << std::setprecision(1) << peakMemoryMiB() << " MiB (" << std::setprecision(0)
               << peakMemoryMiB() * 1048576.0 / double(std::max<std::size_t>(1, p.total())) << " bytes per particle)\n\n" << std::defaultfloat

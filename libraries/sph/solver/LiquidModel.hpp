@@ -4,12 +4,15 @@
 #include "sph/liquid/DensityLoops.hpp"
 #include "sph/liquid/LiquidProperties.hpp"
 #include "sph/liquid/MomentumLoop.hpp"
+#include "sph/parallel/LiquidHalo.hpp"
 #include "sph/solver/Schemes.hpp"
 #include "sph/solver/StepModel.hpp"
 #include "sph/walls/AdamiWall.hpp"
 #include "sph/walls/WallBodies.hpp"
 
 #include <cmath>
+#include <memory>
+#include <optional>
 #include <sstream>
 
 namespace sph {
@@ -50,16 +53,22 @@ public:
         wallAtBuild_ = p.wall.x;
         wallVolume_.resize(p.wall.size());
         for (std::size_t w = 0; w < p.wall.size(); ++w) wallVolume_[w] = p.wall.m[w] / lp_.rho0;
+        if (halo_) {
+            halo_->start(p.liquid, p.wall, resumed_ ? &*resumed_ : nullptr);
+            halo_->appendGhosts(p.liquid);
+        }
         updateLists(p, true);
         if (freshStart) {
             if (s_.density == DensityMethod::summation) summationDensity<D, K>(p.liquid, liqPairs_, p.wall, liquidWall_, kernel_);
             pressures(p);
-            adamiWallState<D, K>(p.wall, p.liquid, wallLiquid_, kernel_, *lp_.eos, g_);
+            if (halo_) halo_->refreshGhosts(p.liquid);
+            wallState(p);
             forces(p);
         } else {
             // Wall ghost velocities are not stored; the rest of the state is.
-            adamiWallState<D, K>(p.wall, p.liquid, wallLiquid_, kernel_, *lp_.eos, g_);
+            wallState(p);
         }
+        if (halo_) halo_->dropGhosts(p.liquid);
     }
 
     StepLimit stableStep(const Particles<D>& p) const override {
@@ -69,6 +78,12 @@ public:
         return liquidStepLimit(p.liquid, kernel_.h(), lp_.c0, maxCo_, nu, s_.viscousFactor, s_.forceFactor);
     }
     void setMaxCo(Real c) { maxCo_ = c; }
+    // A parallel run: the liquid is decomposed at initialise and a halo kept (sph/parallel/LiquidHalo.hpp).
+    void runInParallel(double rebalance) {
+        halo_ = std::make_unique<LiquidHalo<D>>(box_, liqPairs_.radius(), rebalance);
+    }
+    const Decomposition<D>* decomposition() const override { return halo_ ? &halo_->decomposition() : nullptr; }
+    void resumeDecomposition(const Decomposition<D>& d) override { resumed_ = d; }
 
     void step(Particles<D>& p, Real time, Real dt, long index, StepReport<D>& rep) override {
         auto& L = p.liquid;
@@ -82,11 +97,21 @@ public:
             typename Timers::Scope t(this->timers_, "neighbour search");
             const bool reorder = s_.reorderInterval > 0 && index % s_.reorderInterval == 0;
             // Cell order keeps neighbours close in memory; new indices need new lists.
-            if (reorder) {
+            auto renumber = [&] {
+                if (!reorder) return;
                 orderCells_.build(L.x);  // its grid does not depend on the skin, so neither does the numbering
                 L.permute(orderCells_.order());
+            };
+            bool rebuild = reorder || wallsLeftSkin(p.wall);
+            if (halo_) {
+                // All processes build together: migration and the ghost lists change every numbering.
+                rebuild = halo_->rebuildNeeded(L, p.wall, reorder, liqPairs_.skin());
+                if (rebuild) halo_->redistribute(L, p.wall, renumber);
+                halo_->appendGhosts(L);
+            } else {
+                renumber();
             }
-            updateLists(p, reorder || wallsLeftSkin(p.wall));
+            updateLists(p, rebuild);
         }
         {
             typename Timers::Scope t(this->timers_, "density");
@@ -99,10 +124,11 @@ public:
                 for (long i = 0; i < N; ++i) L.rho[i] += dt * L.drho[i];
             }
             pressures(p);
+            if (halo_) halo_->refreshGhosts(L);
         }
         {
             typename Timers::Scope t(this->timers_, "walls");
-            adamiWallState<D, K>(p.wall, L, wallLiquid_, kernel_, *lp_.eos, g_);
+            wallState(p);
         }
         {
             typename Timers::Scope t(this->timers_, "forces");
@@ -115,6 +141,7 @@ public:
 #pragma omp parallel for schedule(static)
             for (long i = 0; i < N; ++i) L.v[i] += hdt * L.a[i];
         }
+        if (halo_) halo_->dropGhosts(L);  // between steps a process holds its own liquid only
     }
 
 private:
@@ -137,6 +164,11 @@ private:
     // less than half the skin since the build (the liquid's own list checks its half).
     bool wallsLeftSkin(const ParticleSet<D>& W) const {
         return bodies_.moving() && movedMoreThan<D>(W.x, wallAtBuild_, Real(0.5) * liqPairs_.skin());
+    }
+
+    void wallState(Particles<D>& p) {
+        adamiWallState<D, K>(p.wall, p.liquid, wallLiquid_, kernel_, *lp_.eos, g_);
+        if (halo_) halo_->refreshWalls(p.wall, *lp_.eos);
     }
 
     void pressures(Particles<D>& p) {
@@ -172,6 +204,7 @@ public:
             case Viscosity::laminarArtificial: f = wallPairForces<D, K, Viscosity::laminarArtificial>(p.liquid, p.wall, wallVolume_, wallLiquid_, kernel_, mom_); break;
             case Viscosity::laminarMonaghan: f = wallPairForces<D, K, Viscosity::laminarMonaghan>(p.liquid, p.wall, wallVolume_, wallLiquid_, kernel_, mom_); break;
         }
+        if (halo_) halo_->sumOverRanks(f);  // each process's liquid pushes on the (replicated) walls
         return bodies_.loads(p.wall, f, t);
     }
 
@@ -193,6 +226,8 @@ private:
     DensityParams<D> dens_;
     MomentumParams<D> mom_;
     PairFactors factors_;  // per-particle m/rho and p/rho^2 for the pair loops
+    std::unique_ptr<LiquidHalo<D>> halo_;       // a parallel run's ghosts and decomposition
+    std::optional<Decomposition<D>> resumed_;   // a parallel restart's saved decomposition
 };
 
 }  // namespace sph

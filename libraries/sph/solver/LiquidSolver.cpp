@@ -4,6 +4,7 @@
 #include "sph/dictionary/Dictionary.hpp"
 #include "sph/dictionary/InputError.hpp"
 #include "sph/kernels/KernelList.hpp"
+#include "sph/parallel/Pstream.hpp"
 #include "sph/solver/CaseRunner.hpp"
 #include "sph/solver/LiquidModel.hpp"
 
@@ -29,6 +30,14 @@ std::unique_ptr<StepModel<D>> makeLiquidModel(const std::string& caseDir, Real d
         using K = decltype(kernel);
         auto m = std::make_unique<LiquidModel<D, K>>(s, lp, g, box, dp, WallBodies<D>::read(caseDir));
         m->setMaxCo(tc.maxCo);
+        if (Pstream::parallel()) {
+            const DecomposeParDict dpd = DecomposeParDict::read(caseDir);
+            if (dpd.subdomains != Pstream::nProcs())
+                throw InputError("numberOfSubdomains " + std::to_string(dpd.subdomains) + " but mpirun started " +
+                                 std::to_string(Pstream::nProcs()) + " processes (mpirun -np " + std::to_string(dpd.subdomains) + ")",
+                                 caseDir + "/system/decomposeParDict", 0);
+            m->runInParallel(dpd.rebalance);
+        }
         model = std::move(m);
     });
     return model;

@@ -3,6 +3,7 @@
 // the pair loops behind it are templates chosen once (see LiquidModel).
 #include "sph/core/Timers.hpp"
 #include "sph/neighbours/CellList.hpp"
+#include "sph/parallel/Decomposition.hpp"
 #include "sph/particles/ParticleSet.hpp"
 #include "sph/walls/BodyLoad.hpp"
 
@@ -141,6 +142,11 @@ public:
     virtual std::string stepLog() const { return {}; }
     // How many particles the model integrates (the particle-steps it reports): the liquid's unless it moves others.
     virtual std::size_t integrated(const Particles<D>& p) const { return p.liquid.size(); }
+
+    // A parallel run's decomposition (nullptr: the model runs serially).
+    virtual const Decomposition<D>* decomposition() const { return nullptr; }
+    // A restart of a parallel run: the decomposition saved with its start folder (before initialise).
+    virtual void resumeDecomposition(const Decomposition<D>&) {}
 
     Timers& timers() { return timers_; }
     const Timers& timers() const { return timers_; }

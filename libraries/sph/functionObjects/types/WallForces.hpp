@@ -18,6 +18,7 @@ public:
     static constexpr const char* typeName = "wallForces";
     WallForces(const std::string& name, const Dictionary& dict, const std::string& caseDir, const std::string& startTimeName);
     void execute(const SampleContext<D>& ctx, double t) override;
+    bool usesWallLoads() const override { return true; }
 
 private:
     std::vector<std::string> bodies_;  // the columns' bodies, fixed by the first sample

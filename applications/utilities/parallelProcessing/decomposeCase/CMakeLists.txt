@@ -1,0 +1,2 @@
+add_executable(decomposeCase decomposeCase.cpp)
+target_link_libraries(decomposeCase PRIVATE sphCore)

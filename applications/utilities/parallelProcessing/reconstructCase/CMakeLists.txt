@@ -1,0 +1,2 @@
+add_executable(reconstructCase reconstructCase.cpp)
+target_link_libraries(reconstructCase PRIVATE sphCore)
