@@ -14,6 +14,10 @@ set_source_files_properties(testMain.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_compile_definitions(sphTests PRIVATE SPH_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                                             SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 vtk_module_autoinit(TARGETS sphTests MODULES ${VTK_LIBRARIES})
+if(SOILSPH_HAVE_MPI)
+  # The parallel runs' tests start the solvers under mpirun (tests/parallel).
+  target_compile_definitions(sphTests PRIVATE SPH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 catch_discover_tests(sphTests PROPERTIES LABELS unit)
 target_link_libraries(sphTests PRIVATE sphGeometry)
 

@@ -106,7 +106,10 @@ ParticleSet<D> unpackParticles(const Bytes& b, Phase phase) {
             for (auto& v : vec) v = r.get<Real>();
         }
     }
-    s.resize(n);  // fields the sender left out: zero
+    // Fields the sender left out: zero (Eigen leaves a resized vector uninitialised).
+    for (auto* vec : {&s.x, &s.v, &s.a})
+        if (vec->size() != n) vec->assign(n, Vec<D>::Zero());
+    s.resize(n);
     return s;
 }
 

@@ -162,6 +162,14 @@ void rejectOutflowBuffer(const std::string& caseDir, const std::string& why) {
 int caseDimension(const std::string& caseDir, const TimeControl& tc, std::string& startFolder) {
     double t0 = 0;
     const std::string root = Pstream::timeRoot(caseDir);
+    if (Pstream::parallel()) {
+        int folders = 0;
+        while (fs::is_directory(caseDir + "/processor" + std::to_string(folders))) ++folders;
+        if (folders > 0 && folders != Pstream::nProcs())
+            throw InputError("the case is decomposed into " + std::to_string(folders) + " processor folders, mpirun started " +
+                             std::to_string(Pstream::nProcs()) + " processes (mpirun -np " + std::to_string(folders) +
+                             ", or decomposeCase -force for another count)", caseDir, 0);
+    }
     if (!fs::is_directory(root))
         throw InputError("a parallel run reads " + root + ": decompose the case first (decomposeCase -case " + caseDir + ")", root, 0);
     startFolder = findStartFolder(root, tc, t0);
@@ -303,7 +311,8 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
         for (Phase ph : allPhases) {
             ParticleSet<D>& set = dec && ph == Phase::wall ? walls : p[ph];
             // A phase the run has is written by every process, also where its share is empty.
-            if (set.empty() && !(parallel && global(double(p[ph].size())) > 0)) continue;
+            const double inRun = global(double(p[ph].size()));  // collective: every process asks
+            if (set.empty() && !(parallel && inRun > 0)) continue;
             writeParticleFile<D>(tmp + "/" + phaseName(ph), set, dp, tc.binary);
             phases += std::string(phases.empty() ? "" : " ") + phaseName(ph);
         }
