@@ -14,6 +14,8 @@ the rounds' pairs and its spread, and a target is met only when the spread is.
 --accuracy instead runs the run-time-against-error study (accuracy.py); with
 case names ("dam break", "Poiseuille", "falling head") only those are rerun;
 --reuse re-evaluates the soil mixer's finished runs without running them again.
+--parallel instead runs the parallel scaling study (parallel.py: liquidSph -parallel
+on 1 and 2 processes, strong and weak scaling).
 Writes docs/benchmarks/benchmarks.csv, docs/benchmarks/ratios.csv, docs/benchmarks/scaling.png
 and docs/benchmarks.md.
 """
@@ -64,6 +66,11 @@ def solve(case, threads, solver="liquidSph"):
     shutil.rmtree(os.path.join(case, "postProcessing"), ignore_errors=True)
     log = run([os.path.join(BIN, solver), "-case", case], threads=threads)
     open(os.path.join(case, f"log.{solver}.{threads}"), "w").write(log)
+    return parse_log(log)
+
+
+def parse_log(log):
+    """A solver log's throughput, memory and neighbour figures."""
     counts = [int(v) for v in re.search(r"particles: liquid (\d+), solid (\d+), wall (\d+)", log).groups()]
     n, total = counts[0], sum(counts)
     steps = int(re.search(r"^Steps (\d+)", log, re.M).group(1))
@@ -336,7 +343,11 @@ def report(rows, ratio_list, reps):
 
 
 if __name__ == "__main__":
-    if "--accuracy" in sys.argv[1:]:
+    if "--parallel" in sys.argv[1:]:
+        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+        import parallel
+        parallel.main(next((int(a.split("=")[1]) for a in sys.argv[1:] if a.startswith("--repeats=")), 5))
+    elif "--accuracy" in sys.argv[1:]:
         sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
         import accuracy
         accuracy.main(tuple(a for a in sys.argv[1:] if a in accuracy.CASES), reuse="--reuse" in sys.argv[1:])

@@ -31,7 +31,7 @@ void continuityRate(ParticleSet<D>& liq, const VerletList<D>& liqPairs, const Pa
     const std::vector<Real>& V = f.volume;
     const Real diffCoef = prm.delta * prm.h * prm.c0;
     const Real hydro = prm.rho0 / (prm.c0 * prm.c0);
-    const long N = static_cast<long>(liq.size());
+    const long N = static_cast<long>(liq.rows());  // a parallel run's ghosts are neighbours only
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < N; ++i) {
         const Vec<D> vi = liq.v[i];
@@ -61,7 +61,7 @@ void continuityRate(ParticleSet<D>& liq, const VerletList<D>& liqPairs, const Pa
 template <int D, class K>
 void summationDensity(ParticleSet<D>& liq, const VerletList<D>& liqPairs, const ParticleSet<D>& wall,
                       const CrossList<D>& liquidWall, const K& kernel) {
-    const long N = static_cast<long>(liq.size());
+    const long N = static_cast<long>(liq.rows());  // a parallel run's ghosts are neighbours only
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < N; ++i) {
         Real rho = liq.m[i] * kernel.W(0);

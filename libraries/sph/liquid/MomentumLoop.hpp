@@ -101,7 +101,7 @@ template <int D, class K, Viscosity Visc>
 void liquidAcceleration(ParticleSet<D>& liq, const VerletList<D>& liqPairs, const ParticleSet<D>& wall,
                         const std::vector<Real>& wallVolume, const CrossList<D>& liquidWall, const K& kernel,
                         const MomentumParams<D>& prm, PairFactors& f) {
-    const long N = static_cast<long>(liq.size());
+    const long N = static_cast<long>(liq.rows());  // a parallel run's ghosts are neighbours only
     f.fill(liq, true);
     const std::vector<Real>&V = f.volume, &P = f.pOverRho2;
 

@@ -104,6 +104,7 @@ public:
             recvCount_[k] = g.size();
             L.append(g);
         }
+        L.ghosts = L.size() - nOwned_;
     }
     // Collective: the ghosts' densities and pressures from their owners.
     void refreshGhosts(ParticleSet<D>& L) {
@@ -133,6 +134,7 @@ public:
     }
     void dropGhosts(ParticleSet<D>& L) const {
         if (L.size() > nOwned_) L.resize(nOwned_);
+        L.ghosts = 0;
     }
     // Collective: sums per-wall vectors (each process's share from its own liquid).
     void sumOverRanks(std::vector<Vec<D>>& f) const {
@@ -141,6 +143,7 @@ public:
     }
     std::size_t owned() const { return nOwned_; }
     long rebalances() const { return rebalances_; }
+    std::size_t peers() const { return peers_.size(); }
     std::size_t ghosts() const {
         std::size_t n = 0;
         for (auto c : recvCount_) n += c;
@@ -165,8 +168,16 @@ private:
     }
     static Real maxShift2(const ParticleSet<D>& S, std::size_t n) {
         if (!hasPlanFields(S)) return 0;
+        const Real* x0[3] = {};
+        for (int d = 0; d < D; ++d) x0[d] = S.extra.at(planFields()[d]).data();
         Real d2 = 0;
-        for (std::size_t k = 0; k < n; ++k) d2 = std::max(d2, (S.x[k] - planPosition(S, k)).squaredNorm());
+        const long N = long(n);
+#pragma omp parallel for schedule(static) reduction(max : d2)
+        for (long k = 0; k < N; ++k) {
+            Real s = 0;
+            for (int d = 0; d < D; ++d) s += (S.x[k][d] - x0[d][k]) * (S.x[k][d] - x0[d][k]);
+            d2 = std::max(d2, s);
+        }
         return d2;
     }
 

@@ -31,7 +31,12 @@ struct ParticleSet {
     // with the state, so a model adds a field without touching the I/O.
     std::map<std::string, std::vector<Real>> extra;
 
+    // A parallel run's ghosts: the last `ghosts` particles are copies of other
+    // processes' liquid, neighbours only; the pair loops compute rows() rows.
+    std::size_t ghosts = 0;
+
     std::size_t size() const { return x.size(); }
+    std::size_t rows() const { return x.size() - ghosts; }
     bool empty() const { return x.empty(); }
 
     std::vector<Real>& field(const std::string& name) {

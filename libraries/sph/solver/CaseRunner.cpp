@@ -76,11 +76,10 @@ StepLimit globalLimit(const StepLimit& mine) {
     static const char* const names[] = {"acoustic", "viscous", "force", "soil P-wave"};
     double code = -1;
     for (int k = 0; k < 4; ++k) if (std::string(mine.limiter) == names[k]) code = k;
-    const auto all = Pstream::comm().allGather({mine.dt, code});
-    StepLimit lim = mine;
-    for (std::size_t r = 0; r < all.size(); r += 2)
-        if (all[r] < lim.dt) lim = {all[r], all[r + 1] >= 0 ? names[int(all[r + 1])] : "another process's limit"};
-    return lim;
+    // Two reductions of one value each (log P), not a gather of every process's (P).
+    const double dt = Pstream::min(mine.dt);
+    const double who = Pstream::min(mine.dt == dt ? code : 99);
+    return {dt, who >= 0 && who < 4 ? names[int(who)] : mine.dt == dt ? mine.limiter : "another process's limit"};
 }
 
 }  // namespace
@@ -243,8 +242,8 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
               << "Threads: " << omp_get_max_threads() << " (OpenMP)"
               << (parallel ? " per process, " + std::to_string(Pstream::nProcs()) + " processes (" + Pstream::comm().name() + ")" : "") << "\n\n"
               << "Starting from time " << startName << (ts.fromSolver ? " (restart)" : " (initial state)") << "\n"
-              << "Dimension " << D << "D; particles: liquid " << global(double(p.liquid.size())) << ", solid "
-              << global(double(p.solid.size())) << ", wall " << p.wall.size() << "\n"
+              << "Dimension " << D << "D; particles: liquid " << long(global(double(p.liquid.size()))) << ", solid "
+              << long(global(double(p.solid.size()))) << ", wall " << p.wall.size() << "\n"
               << "dp = " << dp << " m, h = " << model->h() << " m\n"
               << "Schemes: " << model->describe() << "\n";
     const Box<D>& box = model->domain();

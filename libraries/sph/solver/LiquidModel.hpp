@@ -44,6 +44,9 @@ public:
         std::ostringstream o;
         o << "Neighbour list: " << liqPairs_.builds() << " builds (skin " << s_.neighbourSkin << " of the support), mean "
           << liqPairs_.meanNeighbours() << " liquid neighbours per particle\n";
+        if (halo_)
+            o << "Halo (the master's, at the end): " << halo_->owned() << " own liquid particles, " << halo_->ghosts()
+              << " ghosts from " << halo_->peers() << " neighbouring subdomains; " << halo_->rebalances() << " rebalances\n";
         return o.str();
     }
 
