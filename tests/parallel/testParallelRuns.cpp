@@ -172,6 +172,45 @@ TEST_CASE("parallel hydrostatic tank: the pressure of 2 and 4 subdomains within 
     }
 }
 
+TEST_CASE("parallel stirred tank: a turning paddle's loads and the liquid as in the serial run", "[parallel][mpi]") {
+    // The stirredTank tutorial (a paddle turning in a closed tank, wallForces and mixingIndex), 0.2 s of it.
+    TempDir serial("par-stirred"), c("par-stirred-4");
+    for (const TempDir* d : {&serial, &c}) {
+        for (const char* sub : {"system", "constant"})
+            fs::copy(fs::path(SPH_SOURCE_DIR) / "tutorials/liquidSph/stirredTank" / sub, d->path() / sub, fs::copy_options::recursive);
+        requireOk(shell(d->path(), "'" SPH_BIN_DIR "/sphDictionary' system/controlDict -entry endTime -set 0.2 && '" SPH_BIN_DIR
+                                   "/sphDictionary' system/controlDict -entry writeInterval -set 0.2 && '" SPH_BIN_DIR "/sphFill'",
+                        "log.fill"),
+                  "setting up the stirred tank");
+    }
+    requireOk(runLiquidSph(serial.path()), "serial run");
+    decomposeInto(c, 4);
+    requireOk(shell(c.path(), "'" SPH_BIN_DIR "/decomposeCase'", "log.decomposeCase"), "decomposeCase");
+    requireOk(mpirun(c.path(), 4, "log.liquidSph"), "parallel run");
+    requireOk(shell(c.path(), "'" SPH_BIN_DIR "/reconstructCase' -latestTime", "log.reconstructCase"), "reconstructCase");
+    const ParticleSet<2> ref = liquidAt(serial, "0.2"), L = liquidAt(c, "0.2");
+    REQUIRE(L.id == ref.id);
+    Real worst = 0;
+    for (std::size_t k = 0; k < L.size(); ++k) worst = std::max(worst, (L.x[k] - ref.x[k]).norm());
+    CHECK(worst < 1e-9);
+    // The paddle's torque and power (the last row of wallForces) summed over the processes.
+    auto lastRow = [](const std::string& text) {
+        std::istringstream in(text);
+        std::string line, last;
+        while (std::getline(in, line)) if (!line.empty() && line[0] != '#') last = line;
+        std::istringstream row(last);
+        std::vector<double> v;
+        for (double x; row >> x;) v.push_back(x);
+        return v;
+    };
+    const auto a = lastRow(serial.read("postProcessing/loads/0/loads.dat")), b = lastRow(c.read("postProcessing/loads/0/loads.dat"));
+    REQUIRE(a.size() == b.size());
+    REQUIRE(a.size() > 4);
+    Real scale = 0;
+    for (double x : a) scale = std::max(scale, std::abs(x));
+    for (std::size_t k = 0; k < a.size(); ++k) CHECK(std::abs(a[k] - b[k]) < 1e-6 * scale);
+}
+
 TEST_CASE("parallel restart: stopped and restarted equals the uninterrupted run byte for byte", "[parallel][mpi]") {
     ControlDict cd;
     cd.endTime = 0.2;

@@ -12,10 +12,12 @@
 // are planned again; when the counts drift apart by more than `rebalance`
 // the domain is decomposed anew.
 //
-// Walls are replicated on every process (they move by a prescribed motion,
-// which each process evaluates). A wall's Adami state is exact only on the
-// process whose box holds it (its liquid lies within the halo there), so
-// that process sends it to the others that need it.
+// Every process keeps the whole wall set (they move by a prescribed motion,
+// which each evaluates) but steps only the walls within the halo width of
+// its box: a process's cost does not grow with the walls of the others. A
+// wall's Adami state is exact only on the process whose box holds it (its
+// liquid lies within the halo there), so that process sends it to the
+// others that need it.
 //
 // The positions at the last plan are particle fields (haloX, haloY, haloZ),
 // saved with the processor folders with the decomposition itself, so that a
@@ -48,7 +50,9 @@ public:
     // Collective, at the start. `resumed`: the decomposition a parallel run
     // saved with the start folder (its particles carry their plan positions);
     // otherwise the liquid is decomposed here and sent to its owners.
+    // W holds every wall on entry and this process's walls on return.
     void start(ParticleSet<D>& L, ParticleSet<D>& W, const Decomposition<D>* resumed) {
+        allWalls_ = W;
         if (resumed && hasPlanFields(L) && hasPlanFields(W)) {
             dec_ = *resumed;
             nOwned_ = L.size();
@@ -60,6 +64,10 @@ public:
         nOwned_ = L.size();
         plan(L, W, false);
     }
+    // Every wall, in the same order on every process (moving walls: place them at the step's time first).
+    ParticleSet<D>& allWalls() { return allWalls_; }
+    // The index in allWalls() of each of this process's walls.
+    const std::vector<std::uint32_t>& wallIndex() const { return localWall_; }
 
     // Collective: whether every process rebuilds its lists this step (a local
     // reason: renumbering; a particle or wall moved half the skin since the
@@ -71,7 +79,8 @@ public:
     }
 
     // Collective, at a build: rebalance if due, migrate, renumber (reorder()
-    // permutes the owned particles), plan the lists.
+    // permutes the owned particles), plan the lists, choose the walls again
+    // (allWalls() placed at the step's time).
     template <class Reorder>
     void redistribute(ParticleSet<D>& L, ParticleSet<D>& W, Reorder&& reorder) {
         if (rebalance_ > 0) {
@@ -212,10 +221,31 @@ private:
             if (!in[q].empty()) L.append(unpackParticles<D>(in[q], Phase::liquid));
     }
 
-    // The ghost and wall lists for the positions of the plan.
+    // The ghost and wall lists for the positions of the plan, and this
+    // process's walls: those within the halo width of its box (in the order
+    // of allWalls(), so that a sender's and a receiver's lists agree).
     void plan(ParticleSet<D>& L, ParticleSet<D>& W, bool fromFields) {
-        if (!fromFields) { setPlanFields(L); setPlanFields(W); }
         const int me = Pstream::rank();
+        if (!fromFields) { setPlanFields(L); setPlanFields(allWalls_); }
+        // The Adami state of the walls kept so far goes with them (the next
+        // density pass reads it before the walls' pass renews it).
+        allWalls_.vb.resize(allWalls_.size(), Vec<D>::Zero());
+        if (W.size() == localWall_.size())
+            for (std::size_t k = 0; k < W.size(); ++k) {
+                const auto g = localWall_[k];
+                allWalls_.p[g] = W.p[k];
+                allWalls_.rho[g] = W.rho[k];
+                allWalls_.vb[g] = W.vb[k];
+            }
+        localWall_.clear();
+        for (std::size_t w = 0; w < allWalls_.size(); ++w)
+            if (dec_.distance(me, planPosition(allWalls_, w)) < width_) localWall_.push_back(std::uint32_t(w));
+        std::vector<Vec<D>> vb(localWall_.size());
+        for (std::size_t k = 0; k < vb.size(); ++k) vb[k] = allWalls_.vb[localWall_[k]];
+        W = allWalls_;
+        W.permute(localWall_);
+        W.resize(localWall_.size());
+        W.vb = std::move(vb);
         peers_ = dec_.neighbours(me, width_);
         const std::size_t K = peers_.size();
         send_.assign(K, {});
@@ -237,6 +267,8 @@ private:
     }
 
     Decomposition<D> dec_;
+    ParticleSet<D> allWalls_{Phase::wall};
+    std::vector<std::uint32_t> localWall_;
     Real width_;
     double rebalance_;
     std::vector<int> peers_;

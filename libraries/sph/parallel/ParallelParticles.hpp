@@ -33,25 +33,6 @@ void removePlanFields(ParticleSet<D>& s) {
     for (const auto& f : LiquidHalo<D>::planFields()) s.extra.erase(f);
 }
 
-// Collective: the run's particles on the master (liquid and soil in id
-// order, the master's walls), without the halo's bookkeeping fields; the
-// other processes get an empty set.
-template <int D>
-Particles<D> gatherOnMaster(const Particles<D>& p) {
-    Particles<D> all;
-    for (Phase ph : {Phase::liquid, Phase::solid}) {
-        const auto parts = Pstream::comm().gather(packAll(p[ph]), 0);
-        for (const auto& b : parts) all[ph].append(unpackParticles<D>(b, ph));
-        sortById(all[ph]);
-        removePlanFields(all[ph]);
-    }
-    if (Pstream::master()) {
-        all.wall = p.wall;
-        removePlanFields(all.wall);
-    }
-    return all;
-}
-
 // The walls this process writes: those in its box.
 template <int D>
 ParticleSet<D> ownedWalls(const ParticleSet<D>& W, const Decomposition<D>& dec) {
@@ -62,6 +43,21 @@ ParticleSet<D> ownedWalls(const ParticleSet<D>& W, const Decomposition<D>& dec) 
     s.permute(mine);
     s.resize(mine.size());
     return s;
+}
+
+// Collective: the run's particles on the master, each phase in id order
+// (the walls: each process's in its box), without the halo's bookkeeping
+// fields; the other processes get an empty set.
+template <int D>
+Particles<D> gatherOnMaster(const Particles<D>& p, const Decomposition<D>& dec) {
+    Particles<D> all;
+    for (Phase ph : allPhases) {
+        const Bytes mine = ph == Phase::wall ? packAll(ownedWalls(p.wall, dec)) : packAll(p[ph]);
+        for (const auto& b : Pstream::comm().gather(mine, 0)) all[ph].append(unpackParticles<D>(b, ph));
+        sortById(all[ph]);
+        removePlanFields(all[ph]);
+    }
+    return all;
 }
 
 }  // namespace sph

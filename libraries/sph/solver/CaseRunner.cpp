@@ -282,14 +282,14 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
         }
         std::vector<BodyLoad<D>> summed;
         if (loads) summed = model->wallLoads(p, t);
-        const Particles<D> all = gatherOnMaster(p);
+        const Particles<D> all = gatherOnMaster(p, *model->decomposition());
         if (Pstream::master())
             for (auto* fo : due) fo->execute(ctx(all, [&]() { return summed; }), t);
     };
     // One legacy VTK file per written time, of the whole run (gathered on the master in parallel).
     auto writeVtkOf = [&](const std::string& path, const std::string& title) {
         if (!parallel) { writeVtk<D>(path, p, tc.binary, title); return; }
-        Particles<D> all = gatherOnMaster(p);
+        Particles<D> all = gatherOnMaster(p, *model->decomposition());
         if (Pstream::master()) writeVtk<D>(path, all, tc.binary, title);
     };
     auto writeVtkNow = [&]() {

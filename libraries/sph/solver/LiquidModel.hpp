@@ -57,7 +57,9 @@ public:
         wallVolume_.resize(p.wall.size());
         for (std::size_t w = 0; w < p.wall.size(); ++w) wallVolume_[w] = p.wall.m[w] / lp_.rho0;
         if (halo_) {
+            allBodies_ = bodies_;  // found on every wall: moves the halo's whole set
             halo_->start(p.liquid, p.wall, resumed_ ? &*resumed_ : nullptr);
+            adoptWalls(p.wall);
             halo_->appendGhosts(p.liquid);
         }
         updateLists(p, true);
@@ -109,7 +111,11 @@ public:
             if (halo_) {
                 // All processes build together: migration and the ghost lists change every numbering.
                 rebuild = halo_->rebuildNeeded(L, p.wall, reorder, liqPairs_.skin());
-                if (rebuild) halo_->redistribute(L, p.wall, renumber);
+                if (rebuild) {
+                    allBodies_.move(halo_->allWalls(), time);
+                    halo_->redistribute(L, p.wall, renumber);
+                    adoptWalls(p.wall);
+                }
                 halo_->appendGhosts(L);
             } else {
                 renumber();
@@ -169,6 +175,15 @@ private:
         return bodies_.moving() && movedMoreThan<D>(W.x, wallAtBuild_, Real(0.5) * liqPairs_.skin());
     }
 
+    // A parallel run's walls were chosen again: what is kept per wall follows them.
+    void adoptWalls(const ParticleSet<D>& W) {
+        bodies_.reindex(W);
+        wallVolume_.resize(W.size());
+        for (std::size_t w = 0; w < W.size(); ++w) wallVolume_[w] = W.m[w] / lp_.rho0;
+        wallCells_.build(W.x);
+        wallAtBuild_ = W.x;
+    }
+
     void wallState(Particles<D>& p) {
         adamiWallState<D, K>(p.wall, p.liquid, wallLiquid_, kernel_, *lp_.eos, g_);
         if (halo_) halo_->refreshWalls(p.wall, *lp_.eos);
@@ -207,7 +222,16 @@ public:
             case Viscosity::laminarArtificial: f = wallPairForces<D, K, Viscosity::laminarArtificial>(p.liquid, p.wall, wallVolume_, wallLiquid_, kernel_, mom_); break;
             case Viscosity::laminarMonaghan: f = wallPairForces<D, K, Viscosity::laminarMonaghan>(p.liquid, p.wall, wallVolume_, wallLiquid_, kernel_, mom_); break;
         }
-        if (halo_) halo_->sumOverRanks(f);  // each process's liquid pushes on the (replicated) walls
+        if (halo_) {
+            // Each process's liquid pushes on its walls; the bodies' loads are the sums over every wall.
+            auto& all = halo_->allWalls();
+            std::vector<Vec<D>> g(all.size(), Vec<D>::Zero());
+            const auto& index = halo_->wallIndex();
+            for (std::size_t k = 0; k < f.size(); ++k) g[index[k]] = f[k];
+            halo_->sumOverRanks(g);
+            allBodies_.move(all, t);
+            return allBodies_.loads(all, g, t);
+        }
         return bodies_.loads(p.wall, f, t);
     }
 
@@ -225,6 +249,7 @@ private:
     VerletList<D> liqPairs_;  // liquid-liquid pairs, shared by the loops and kept for several steps
     std::vector<Real> wallVolume_;  // m/rho0: the lattice volume of each wall particle
     WallBodies<D> bodies_;           // constant/wallMotion: which walls move, and how
+    WallBodies<D> allBodies_;        // the same for a parallel run's whole wall set
     std::vector<Vec<D>> wallAtBuild_;  // wall positions at the last list build (moving walls)
     DensityParams<D> dens_;
     MomentumParams<D> mom_;

@@ -86,6 +86,18 @@ void WallBodies<D>::attach(ParticleSet<D>& wall, Real t, bool freshStart) {
 }
 
 template <int D>
+void WallBodies<D>::reindex(const ParticleSet<D>& wall) {
+    if (bodies_.empty()) return;
+    std::map<int, int> index;
+    for (std::size_t b = 0; b < bodies_.size(); ++b) index[bodies_[b].id] = int(b);
+    bodyOf_.assign(wall.size(), -1);
+    for (std::size_t k = 0; k < wall.size(); ++k) {
+        auto it = index.find(bodyIdOf(wall, k));
+        if (it != index.end()) bodyOf_[k] = it->second;
+    }
+}
+
+template <int D>
 void WallBodies<D>::move(ParticleSet<D>& wall, Real t) const {
     if (!moving_) return;
     std::vector<RigidMotion<D>> now;

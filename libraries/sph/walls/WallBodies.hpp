@@ -30,6 +30,9 @@ public:
     // Finds each wall particle's body and, on a fresh start, stores the
     // reference positions; then places the walls at time t.
     void attach(ParticleSet<D>& wall, Real t, bool freshStart);
+    // Finds each particle's body again, for another set of the same walls (a
+    // parallel run's share of them; attach checked the bodies on the whole set).
+    void reindex(const ParticleSet<D>& wall);
     // Positions, velocities and accelerations of the moving walls at time t.
     void move(ParticleSet<D>& wall, Real t) const;
     // Sums the per-particle forces on the walls into each body's load at time t.
