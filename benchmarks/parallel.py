@@ -71,7 +71,7 @@ def main(reps):
                                   [("system/fillDict", "dp", "0.004"), ("system/fillDict", "regions/water/max", f"({width} 0.5)"),
                                    ("system/fillDict", "regions/tank/max", f"({width} 0.6)"),
                                    ("system/controlDict", "adjustTimeStep", "no"), ("system/controlDict", "deltaT", "1e-5"),
-                                   ("system/controlDict", "endTime", "0.002"), ("system/controlDict", "writeInterval", "0.002"),
+                                   ("system/controlDict", "endTime", "0.006"), ("system/controlDict", "writeInterval", "0.006"),
                                    ("system/controlDict", "writeFormat", "binary"), ("system/controlDict", "functions", "{}")])
     runs = {}
     for name, case in (("2D", ref), ("3D", d3)):

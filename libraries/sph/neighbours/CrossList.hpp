@@ -31,6 +31,7 @@ public:
         for (long i = 0; i < N; ++i) {
             std::uint32_t c = 0;
             const Real r = radiusOf(std::size_t(i)), r2max = r * r;
+            if (!(r > 0)) continue;  // an empty row (a parallel run's ghost)
             cells.forCandidates(queries[i], targets, r, [&](std::uint32_t, const Vec<D>&, Real r2) { c += std::uint32_t(r2 < r2max); });
             offset_[i + 1] = c;
         }
@@ -41,6 +42,7 @@ public:
             Entry* row = entry_.data() + offset_[i];
             std::uint32_t c = 0;
             const Real r = radiusOf(std::size_t(i)), r2max = r * r;
+            if (!(r > 0)) continue;
             cells.forCandidates(queries[i], targets, r, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
                 if (r2 < r2max) row[c++] = {j, images_.any() ? images_.code(queries[i] - targets[j] - xij) : PeriodicImages<D>::zero};
             });

@@ -141,6 +141,7 @@ private:
                 std::uint32_t c = 0;
                 const std::size_t base = std::size_t(i) * (cap_ + 1);
                 const Real r = radiusOf(std::size_t(i)), r2max = r * r;
+                if (!(r > 0)) { count_[i] = 0; continue; }  // a row nobody reads (a parallel run's ghost)
                 // Branch-free append: every candidate is written, the count
                 // advances only for a neighbour (the slot past the end is spare).
                 cells.forCandidates(x[i], x, r, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {

@@ -30,13 +30,14 @@ public:
     // particles were renumbered) or when the largest displacement since the
     // last build exceeds skin/2, then selects this step's exact pairs (no
     // kernel evaluations wasted on the skin). Returns true if it rebuilt.
-    bool update(const std::vector<Vec<D>>& x, bool force) {
-        const Real r = r_;
-        const bool rebuilt = rebuildIfNeeded(x, [r](std::size_t) { return r; }, force);
+    // Particles from `rows` on (a parallel run's ghosts) are neighbours only: their own rows stay empty.
+    bool update(const std::vector<Vec<D>>& x, bool force, std::size_t rows = std::size_t(-1)) {
+        const Real r = r_, none = -skin_;
+        const bool rebuilt = rebuildIfNeeded(x, [r, rows, none](std::size_t i) { return i < rows ? r : none; }, force);
         perParticle_ = false;
         if (skin_ > 0) exact_.selectWithin(wide_, x, r_);
         pairSum_ += (skin_ > 0 ? exact_ : wide_).pairs();
-        particleSteps_ += double(x.size());
+        particleSteps_ += double(std::min(rows, x.size()));
         return rebuilt;
     }
 

@@ -159,14 +159,15 @@ private:
     // is (the walls are fixed). Pairs just beyond the support add exact zeros
     // to the wall sums, so none are selected per step.
     void updateLists(Particles<D>& p, bool force) {
-        if (!liqPairs_.update(p.liquid.x, force)) return;
+        const std::size_t rows = p.liquid.rows();  // ghosts: neighbours only
+        if (!liqPairs_.update(p.liquid.x, force, rows)) return;
         if (bodies_.moving()) {
             wallCells_.build(p.wall.x);
             wallAtBuild_ = p.wall.x;
         }
         const Real r = liqPairs_.radius();
         wallLiquid_.build(p.wall.x, p.liquid.x, liqPairs_.cells(), r);
-        liquidWall_.build(p.liquid.x, p.wall.x, wallCells_, r);
+        liquidWall_.build(p.liquid.x, p.wall.x, wallCells_, [r, rows](std::size_t i) { return i < rows ? r : Real(0); });
     }
 
     // The wall-liquid lists hold while the liquid and the walls have each moved
