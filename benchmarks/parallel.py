@@ -13,6 +13,7 @@ rounds and its spread. Writes docs/benchmarks/parallel.csv and docs/benchmarks/p
 """
 import csv
 import datetime
+import math
 import os
 import shutil
 import statistics
@@ -52,6 +53,51 @@ def solve_parallel(case, n):
     log = r.stdout
     open(os.path.join(case, f"log.liquidSph.np{n}"), "w").write(log)
     return bench.parse_log(log)
+
+
+# The model of docs/parallel.md: the 3D twin-shaft mixer of issue 17 (a trough
+# 0.5 x 0.3 x 0.3 m at dp = 5 mm: 100 x 60 x 60 dp, 360,000 particles, 1e5 steps).
+MIXER = (100.0, 60.0, 60.0)
+HALO = 2 * 1.5 * 1.1       # support 2h at h = 1.5 dp, plus the skin (0.1 of it) [dp]
+ALPHA, BETA = 2e-6, 5e9    # message latency [s] and bandwidth [B/s]: InfiniBand-class, assumed
+GHOST_BYTES = 80           # per ghost per step: x, v, rho, m after the drift; rho, p after the EOS
+REDUCTIONS = 4             # per step: the step and its limit, the build decision, the step report
+
+
+def bisect(box, parts):
+    """Recursive bisection of a box of uniformly spread particles: (lo, hi) per part."""
+    lo, hi = box
+    if parts == 1:
+        return [box]
+    axis = max(range(3), key=lambda d: hi[d] - lo[d])
+    lower = parts // 2
+    cut = lo[axis] + (hi[axis] - lo[axis]) * lower / parts
+    a_hi, b_lo = list(hi), list(lo)
+    a_hi[axis] = b_lo[axis] = cut
+    return bisect((lo, tuple(a_hi)), lower) + bisect((tuple(b_lo), hi), parts - lower)
+
+
+def model_row(parts, c, eps):
+    boxes = bisect(((0.0, 0.0, 0.0), MIXER), parts)
+    worst = None
+    for lo, hi in boxes:
+        own = 1.0
+        grown = 1.0
+        for d in range(3):
+            inner = (lo[d] > 0) + (hi[d] < MIXER[d])  # faces with a neighbour across them
+            own *= hi[d] - lo[d]
+            grown *= hi[d] - lo[d] + HALO * inner
+        ghosts = grown - own
+        peers = sum(1 for lo2, hi2 in boxes if (lo2, hi2) != (lo, hi) and
+                    all(max(lo2[d] - hi[d], lo[d] - hi2[d], 0) < HALO for d in range(3)))
+        t = (c * (own + eps * ghosts) + 3 * 2 * peers * ALPHA + GHOST_BYTES * ghosts / BETA
+             + REDUCTIONS * 2 * ALPHA * max(1.0, math.log2(parts)))
+        if worst is None or t > worst[0]:
+            worst = (t, own, ghosts, peers)
+    t, own, ghosts, peers = worst
+    serial = c * MIXER[0] * MIXER[1] * MIXER[2]
+    return dict(P=parts, own=own, ghosts=ghosts, peers=peers, step_ms=1e3 * t, efficiency=serial / (parts * t),
+                hours=1e5 * t / 3600)
 
 
 def main(reps):
@@ -112,6 +158,22 @@ def main(reps):
     lines += ["", "Ratios (median over the rounds, spread in brackets):", ""]
     for text, st in ratios:
         lines.append(f"- {text}: {st['median']:.2f} ({st['lo']:.2f} to {st['hi']:.2f})")
+    # The model's constants from this run: c, the 3D compute per owned particle-step
+    # on one process; eps, what a ghost costs the 2-process master beyond its own
+    # particles' share (exchanges and imbalance included: an upper bound).
+    one, two = bench.median_run(g["3D 1 process"]), bench.median_run(g["3D 2 processes"])
+    c = one["compute_s"] / (one["particles"] * one["steps"])
+    eps = max(0.0, (two["compute_s"] / two["steps"] - c * two["own"]) / (c * two["ghosts"])) if two.get("ghosts") else float("nan")
+    lines += ["", f"Model constants (docs/parallel.md): c = {1e6 * c:.2f} us per owned particle-step (3D, 1 process, 1 thread); "
+              f"eps = {eps:.2f} (the 2-process master: {two.get('own')} own particles, {two.get('ghosts')} ghosts).", "",
+              "The 3D mixer of issue 17 (100 x 60 x 60 dp, 360,000 particles, 1e5 steps), modelled with them "
+              f"(latency {ALPHA * 1e6:g} us, bandwidth {BETA / 1e9:g} GB/s assumed; the slowest subdomain sets the step):", "",
+              "| processes | particles per process | ghosts | neighbours | step [ms] | efficiency | 10 s of mixing [h] |",
+              "|---|---|---|---|---|---|---|"]
+    for parts in (1, 2, 8, 64, 360, 1024):
+        m = model_row(parts, c, eps)
+        lines.append(f"| {parts} | {m['own']:,.0f} | {m['ghosts']:,.0f} | {m['peers']} | {m['step_ms']:.2f} | "
+                     f"{m['efficiency']:.2f} | {m['hours']:.2f} |")
     open(os.path.join(bench.OUT, "parallel.md"), "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))
 

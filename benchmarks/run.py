@@ -84,6 +84,9 @@ def parse_log(log):
              integrated_steps_per_s=(counts[0] + counts[1]) * steps / compute if compute > 0 else float("nan"))
     # liquidSph reports its mean liquid neighbour count: wall time per liquid pair
     # interaction (wall pairs not counted), as the idealised pass counts it.
+    h = re.search(r"Halo \(the master's, at the end\): (\d+) own liquid particles, (\d+) ghosts from (\d+)", log)
+    if h:  # a parallel run (liquidSph -parallel)
+        r.update(own=int(h.group(1)), ghosts=int(h.group(2)), peers=int(h.group(3)))
     m = re.search(r"mean ([0-9.e+]+) liquid neighbours per particle", log)
     if m and float(m.group(1)) > 0 and compute > 0:
         r["ns_per_interaction"] = 1e9 * compute / (n * steps * float(m.group(1)))
