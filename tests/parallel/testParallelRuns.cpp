@@ -55,9 +55,13 @@ RunResult shell(const fs::path& dir, const std::string& cmd, const std::string& 
 }
 
 // mpirun as CI runs it (root in a container, 4 processes on 2 cores), one thread each.
+// In a sanitized build LeakSanitizer would report OpenMPI's own allocations
+// (its plugins are unloaded before the report, so no suppression can name
+// them): leak detection is off for these runs, the address checks are not.
 RunResult mpirun(const fs::path& dir, int n, const std::string& log, const std::string& app = "liquidSph") {
     return shell(dir,
-                 "env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader OMP_NUM_THREADS=1 '" SPH_MPIEXEC
+                 "env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader OMP_NUM_THREADS=1 "
+                 "ASAN_OPTIONS=detect_leaks=0 '" SPH_MPIEXEC
                  "' --oversubscribe -np " + std::to_string(n) + " '" SPH_BIN_DIR "/" + app + "' -parallel",
                  log);
 }
