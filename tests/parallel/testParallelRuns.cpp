@@ -27,18 +27,10 @@ const char* const schemes =
 // A column of nx x ny water at the left of a tank nTank wide (a dam break when
 // nTank > nx, a still tank when nTank == nx), started hydrostatic.
 void makeCase(const TempDir& c, const ControlDict& cd, int nx, int ny, int nTank) {
-    c.write("system/controlDict", cd.text());
-    c.write("system/sphSchemes", schemes);
-    c.write("constant/liquidProperties", liquidProperties(rho0, 1e-3, c0));
-    c.write("constant/g", gravity(0, -gAcc));
-    ParticleSet<2> liquid(Phase::liquid), wall(Phase::wall);
-    Label id = 0;
-    addLiquidBlock(liquid, id, nx, ny, 0, 0, dp, [&](const Vec<2>& x, Real& rho, Real& p) {
-        p = rho0 * gAcc * (ny * dp - x.y());
-        rho = hydrostaticDensity(rho0, c0, p);
-    });
-    addTankWalls(wall, id, nTank, ny + 6, 3, dp, rho0);
-    writeParticles(c, "0", liquid, wall, dp, true);
+    TankCase t;
+    t.dp = dp, t.rho0 = rho0, t.c0 = c0, t.g = gAcc;
+    t.nx = nx, t.ny = ny, t.nTank = nTank, t.nyWall = ny + 6, t.binary = true;
+    writeTankCase(c, cd, schemes, t);
 }
 
 void decomposeInto(const TempDir& c, int n, const std::string& extra = "") {

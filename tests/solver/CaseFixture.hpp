@@ -177,6 +177,30 @@ inline void writeParticles(const TempDir& c, const std::string& folder, Particle
     if (!wall.empty()) writeParticleFile<2>((c / folder / "wall").string(), wall, dp, binary);
 }
 
+// A still water column nx x ny (hydrostatic density) at the left of a tank
+// nTank wide with walls nyWall high (3 layers): a dam break when nTank > nx, a
+// still tank when nTank == nx. The liquid is WendlandC2 water (mu 1e-3) under -g.
+struct TankCase {
+    Real dp = 0.01, rho0 = 1000, c0 = 20, g = 9.81;
+    int nx = 20, ny = 20, nTank = 50, nyWall = 30;
+    bool binary = false;
+};
+
+inline void writeTankCase(const TempDir& c, const ControlDict& cd, const std::string& schemes, const TankCase& t) {
+    c.write("system/controlDict", cd.text());
+    c.write("system/sphSchemes", schemes);
+    c.write("constant/liquidProperties", liquidProperties(t.rho0, 1e-3, t.c0));
+    c.write("constant/g", gravity(0, -t.g));
+    ParticleSet<2> liquid(Phase::liquid), wall(Phase::wall);
+    Label id = 0;
+    addLiquidBlock(liquid, id, t.nx, t.ny, 0, 0, t.dp, [&](const Vec<2>& x, Real& rho, Real& p) {
+        p = t.rho0 * t.g * (t.ny * t.dp - x.y());
+        rho = hydrostaticDensity(t.rho0, t.c0, p);
+    });
+    addTankWalls(wall, id, t.nTank, t.nyWall, 3, t.dp, t.rho0);
+    writeParticles(c, "0", liquid, wall, t.dp, t.binary);
+}
+
 // ------------------------------------------------------------ running
 
 struct RunResult {

@@ -30,18 +30,10 @@ const char* const schemes =
 
 // A collapsing water column at the left wall of a tank.
 void makeDamBreak(const TempDir& c, const ControlDict& cd) {
-    c.write("system/controlDict", cd.text());
-    c.write("system/sphSchemes", schemes);
-    c.write("constant/liquidProperties", liquidProperties(rho0, 1e-3, c0));
-    c.write("constant/g", gravity(0, -gAcc));
-    ParticleSet<2> liquid(Phase::liquid), wall(Phase::wall);
-    Label id = 0;
-    addLiquidBlock(liquid, id, colN, colN, 0, 0, dp, [](const Vec<2>& x, Real& rho, Real& p) {
-        p = rho0 * gAcc * (colN * dp - x.y());
-        rho = hydrostaticDensity(rho0, c0, p);
-    });
-    addTankWalls(wall, id, tankN, wallN, 3, dp, rho0);
-    writeParticles(c, "0", liquid, wall, dp);
+    TankCase t;
+    t.dp = dp, t.rho0 = rho0, t.c0 = c0, t.g = gAcc;
+    t.nx = t.ny = colN, t.nTank = tankN, t.nyWall = wallN;
+    writeTankCase(c, cd, schemes, t);
 }
 
 ControlDict damBreakControl(const std::string& format, double endTime) {

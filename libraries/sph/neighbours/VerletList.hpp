@@ -31,9 +31,11 @@ public:
     // last build exceeds skin/2, then selects this step's exact pairs (no
     // kernel evaluations wasted on the skin). Returns true if it rebuilt.
     // Particles from `rows` on (a parallel run's ghosts) are neighbours only: their own rows stay empty.
-    bool update(const std::vector<Vec<D>>& x, bool force, std::size_t rows = std::size_t(-1)) {
+    // With `decided` the caller has made the displacement check itself (all
+    // processes of a parallel run decide together), so `force` alone decides.
+    bool update(const std::vector<Vec<D>>& x, bool force, std::size_t rows = std::size_t(-1), bool decided = false) {
         const Real r = r_, none = -skin_;
-        const bool rebuilt = rebuildIfNeeded(x, [r, rows, none](std::size_t i) { return i < rows ? r : none; }, force);
+        const bool rebuilt = rebuildIfNeeded(x, [r, rows, none](std::size_t i) { return i < rows ? r : none; }, force, decided);
         perParticle_ = false;
         if (skin_ > 0) exact_.selectWithin(wide_, x, r_);
         pairSum_ += (skin_ > 0 ? exact_ : wide_).pairs();
@@ -71,10 +73,10 @@ private:
     // radius_i at the build) > skin (a wrap across a periodic face shows as a
     // displacement of a period).
     template <class RadiusOf>
-    bool rebuildIfNeeded(const std::vector<Vec<D>>& x, RadiusOf&& radiusOf, bool force) {
+    bool rebuildIfNeeded(const std::vector<Vec<D>>& x, RadiusOf&& radiusOf, bool force, bool decided = false) {
         const long N = long(x.size());
         bool rebuild = force || x.size() != x0_.size();
-        if (!rebuild) {
+        if (!rebuild && !decided) {
             Real d2 = 0, grow = 0;
 #pragma omp parallel for schedule(static) reduction(max : d2, grow)
             for (long i = 0; i < N; ++i) {

@@ -62,7 +62,7 @@ public:
             adoptWalls(p.wall);
             halo_->appendGhosts(p.liquid);
         }
-        updateLists(p, true);
+        updateLists(p, true, false);
         if (freshStart) {
             if (s_.density == DensityMethod::summation) summationDensity<D, K>(p.liquid, liqPairs_, p.wall, liquidWall_, kernel_);
             pressures(p);
@@ -107,7 +107,7 @@ public:
                 orderCells_.build(L.x);  // its grid does not depend on the skin, so neither does the numbering
                 L.permute(orderCells_.order());
             };
-            bool rebuild = reorder || wallsLeftSkin(p.wall);
+            bool rebuild;
             if (halo_) {
                 // All processes build together: migration and the ghost lists change every numbering.
                 rebuild = halo_->rebuildNeeded(L, p.wall, reorder, liqPairs_.skin());
@@ -118,9 +118,10 @@ public:
                 }
                 halo_->appendGhosts(L);
             } else {
+                rebuild = reorder || wallsLeftSkin(p.wall);
                 renumber();
             }
-            updateLists(p, rebuild);
+            updateLists(p, rebuild, halo_ != nullptr);
         }
         {
             typename Timers::Scope t(this->timers_, "density");
@@ -158,9 +159,9 @@ private:
     // same radius (support + skin), so both stay valid while the liquid list
     // is (the walls are fixed). Pairs just beyond the support add exact zeros
     // to the wall sums, so none are selected per step.
-    void updateLists(Particles<D>& p, bool force) {
+    void updateLists(Particles<D>& p, bool force, bool decided) {
         const std::size_t rows = p.liquid.rows();  // ghosts: neighbours only
-        if (!liqPairs_.update(p.liquid.x, force, rows)) return;
+        if (!liqPairs_.update(p.liquid.x, force, rows, decided)) return;
         if (bodies_.moving()) {
             wallCells_.build(p.wall.x);
             wallAtBuild_ = p.wall.x;
