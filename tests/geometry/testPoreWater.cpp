@@ -7,6 +7,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -38,7 +40,7 @@ std::string vec(int D, Real x, Real y, Real z) {
 // A soil box (width w, height h, depth w in 3D) on a floor, under a liquid
 // region twice as high; pore water on the lattice or spread.
 template <int D>
-sph::FillResult<D> soilUnderWater(Real n, Real w, Real h, bool hydrostatic, bool spread) {
+sph::FillResult<D> soilUnderWater(Real n, Real w, Real h, bool hydrostatic, bool spread, const std::string& extra = "") {
     char por[32];
     std::snprintf(por, sizeof por, "%.2f", n);
     std::ostringstream b;
@@ -48,7 +50,7 @@ sph::FillResult<D> soilUnderWater(Real n, Real w, Real h, bool hydrostatic, bool
       << "; phase solid; mode fill; porosity " << por << "; soilDensity 2560; hydraulicConductivity 1e-2; } "
       << "water { shape box; min " << vec(D, 0, 0, 0) << "; max " << vec(D, w, 2 * h, w)
       << "; phase liquid; mode fill; hydrostatic " << (hydrostatic ? "yes" : "no") << ';'
-      << (spread ? " poreWater spread;" : "") << " } }";
+      << (spread ? " poreWater spread;" : "") << extra << " } }";
     return fill<D>(b.str());
 }
 
@@ -138,4 +140,47 @@ TEST_CASE("pore water spread: a soil face off the lattice gets no extra or missi
     CHECK(inSoil == Approx(n * rho0 * w * h).epsilon(1e-12));
     // The free water keeps the dp-cells above the soil's: rows 16.5 ... 30.5 dp.
     CHECK(above == Approx(rho0 * dp * dp * 8 * 15).epsilon(1e-12));
+}
+
+TEST_CASE("pore water spread: the pore lattice is at most maxPoreSpacing dp apart, lighter below n = maxPoreSpacing^-D",
+          "[geometry][soil]") {
+    // Spread over n^(-1/D) alone, the pore water at n = 0.05 would be 4.5 dp
+    // apart in 2D: the free water sank into its gaps and the soil box gained
+    // whole particles (theta - n up to +0.03 after 0.3 s, issue 12).
+    const Real w = 16 * dp, h = 16 * dp;
+    auto poreLattice = [&](Real n, const std::string& extra) {
+        const auto r = soilUnderWater<2>(n, w, h, false, true, extra);
+        std::vector<Real> xs;
+        Real mass = -1;
+        for (std::size_t k = 0; k < r.particles.liquid.size(); ++k) {
+            const auto& x = r.particles.liquid.x[k];
+            if (!inBox<2>(x, w, h)) continue;
+            if (mass < 0) mass = r.particles.liquid.m[k];
+            CHECK(r.particles.liquid.m[k] == Approx(mass).epsilon(1e-12));
+            if (std::find_if(xs.begin(), xs.end(), [&](Real v) { return std::abs(v - x[0]) < 1e-9; }) == xs.end()) xs.push_back(x[0]);
+        }
+        return std::make_pair(w / Real(xs.size()), mass);  // spacing across the box, particle mass
+    };
+    for (Real n : {0.05, 0.1, 0.2, 0.25, 0.3, 0.5}) {
+        INFO("n = " << n);
+        const auto [spacing, mass] = poreLattice(n, "");
+        // n^(-1/2) dp rounded to whole counts across the box, never coarser than 2 dp
+        CHECK(spacing == Approx(w / std::round(16 * std::max(std::sqrt(n), Real(0.5)))).epsilon(1e-9));
+        CHECK(spacing <= 2 * dp * (1 + 1e-12));
+        CHECK(mass == Approx(n * rho0 * spacing * spacing).epsilon(1e-12));  // n rho V of its cell
+    }
+    // 2 dp is the default; 1 puts the pore water on the soil's own lattice.
+    const auto [s1, m1] = poreLattice(0.1, " maxPoreSpacing 1;");
+    CHECK(s1 == Approx(dp).epsilon(1e-9));
+    CHECK(m1 == Approx(0.1 * rho0 * dp * dp).epsilon(1e-12));
+    const auto [s4, m4] = poreLattice(0.05, " maxPoreSpacing 4;");
+    CHECK(s4 == Approx(4 * dp).epsilon(1e-9));
+    CHECK(m4 == Approx(0.05 * rho0 * 16 * dp * dp).epsilon(1e-12));
+}
+
+TEST_CASE("pore water spread: a wrong maxPoreSpacing names the entry", "[geometry][soil][input]") {
+    CHECK_THROWS_WITH(soilUnderWater<2>(0.3, 8 * dp, 8 * dp, false, true, " maxPoreSpacing 0.5;"),
+                      Catch::Matchers::Contains("maxPoreSpacing") && Catch::Matchers::Contains("[1, 10]"));
+    CHECK_THROWS_WITH(soilUnderWater<2>(0.3, 8 * dp, 8 * dp, false, false, " maxPoreSpacing 2;"),
+                      Catch::Matchers::Contains("maxPoreSpacing") && Catch::Matchers::Contains("needs poreWater spread"));
 }

@@ -52,6 +52,12 @@ RegionSpec readRegion(const Dictionary& r, const std::string& name, int dim) {
         if (s.phase != Phase::liquid) r.fail("poreWater", "is only for liquid regions");
         s.spreadPoreWater = r.getWord("poreWater", {"lattice", "spread"}) == "spread";
     }
+    if (r.found("maxPoreSpacing")) {
+        if (!s.spreadPoreWater) r.fail("maxPoreSpacing", "needs poreWater spread");
+        s.maxPoreSpacing = r.get<double>("maxPoreSpacing");
+        if (!(s.maxPoreSpacing >= 1 && s.maxPoreSpacing <= 10))
+            r.fail("maxPoreSpacing", "must be in [1, 10] (a multiple of dp; 1 gives the soil's lattice)");
+    }
     if (r.found("jitter")) {
         if (s.phase == Phase::wall) r.fail("jitter", "is only for liquid and solid regions (walls stay on their lattice)");
         s.jitter = r.get<double>("jitter");

@@ -27,6 +27,10 @@ struct RegionSpec {
     // the soil's points, mass n rho dp^D) or spread (particles of the free water's
     // mass rho dp^D on a lattice stretched by n^(-1/D), as water that seeped in)
     bool spreadPoreWater = false;
+    // spread only: the stretched lattice's spacing is capped at this many dp, and
+    // below n = maxPoreSpacing^-D its particles are lighter (mass n rho spacing^D).
+    // A coarser pore lattice lets the free water sink into its gaps (issue 12).
+    Real maxPoreSpacing = 2;
     // a random displacement of up to jitter*dp per component (liquid and solid),
     // so that a lattice's perfect symmetry does not persist as an artificial state
     Real jitter = 0;

@@ -40,6 +40,7 @@ struct PoreState {
     Vec<D> up = Vec<D>::Zero();  // -g/|g|, zero when the region is not hydrostatic
     Real gradient = 0;            // rho0 |g|: the hydrostatic pressure per unit height
     Real n = 1;
+    Real maxSpacing = 2;  // in dp
 
     void moveTo(FillPoint<D>& q, const Vec<D>& x) const {
         q.p += gradient * up.dot(q.x - x);
@@ -49,8 +50,8 @@ struct PoreState {
 };
 
 // poreWater spread: the liquid points of a liquid region inside a soil region
-// are replaced by a lattice stretched by n^(-1/D) per axis (rounded to whole
-// counts) over the two regions' common bounds, and the points that lie in both
+// are replaced by a lattice stretched by n^(-1/D) per axis, at most maxSpacing
+// dp (rounded to whole counts), over the two regions' common bounds, and the points that lie in both
 // shapes on a dp-cell of that liquid region are kept. Each particle's volume is
 // its cell of the stretched lattice, so the pore water is n rho V of the region
 // it fills, whatever the rounding and whether or not the region's faces lie on
@@ -68,7 +69,8 @@ void spreadPoreWater(std::vector<FillPoint<D>>& pts, const std::vector<std::size
     for (int d = 0; d < D; ++d) {
         b.lo[d] = std::max(lb.lo[d], sb.lo[d]);
         b.hi[d] = std::min(lb.hi[d], sb.hi[d]);
-        count[d] = std::max(1LL, std::llround((b.hi[d] - b.lo[d]) / dp * std::pow(state.n, Real(1) / D)));
+        const Real perDp = std::max(std::pow(state.n, Real(1) / D), 1 / state.maxSpacing);  // lattice points per dp
+        count[d] = std::max(1LL, std::llround((b.hi[d] - b.lo[d]) / dp * perDp));
         step[d] = (b.hi[d] - b.lo[d]) / Real(count[d]);
         cellVolume *= step[d];
     }
@@ -280,7 +282,8 @@ FillResult<D> fillRegions(const FillSpec& spec, const FillEnvironment<D>& env) {
     for (const auto& [regions, set] : poreSets) {
         const std::size_t before = pts.size();
         const RegionSpec& liquid = spec.regions[regions.first];
-        PoreState<D> state{env.eos.get(), Vec<D>::Zero(), 0, spec.regions[regions.second].soil.porosity};
+        PoreState<D> state{env.eos.get(), Vec<D>::Zero(), 0, spec.regions[regions.second].soil.porosity,
+                           spec.regions[regions.first].maxPoreSpacing};
         if (liquid.hydrostatic) {
             state.up = -*env.g / env.g->norm();
             state.gradient = env.eos->rho0 * env.g->norm();
