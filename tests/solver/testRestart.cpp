@@ -165,7 +165,10 @@ TEST_CASE("restart: the neighbour-list skin does not change the result", "[resta
     CHECK(steps0 == steps1);
     CHECK(builds0 >= steps0);          // skin 0: every step, plus the start
     CHECK(builds1 * 3 < steps1);       // a 0.15 skin keeps the list for several steps
-    CHECK(builds1 * 20 >= steps1);     // but the reordering every 20 steps renumbers the particles
+    // The reordering every 20 steps renumbers the particles (both runs, so the
+    // same folder above is also the renumbered list's check); the list follows
+    // the numbers without a build, so a 0.15 skin builds less often than that.
+    CHECK(builds1 * 20 < steps1);
 }
 
 TEST_CASE("solver refuses to overwrite later time folders", "[restart]") {

@@ -119,40 +119,50 @@ public:
 
     // Calls f(j, xij, r2) for every particle of the cells within reach r,
     // without the distance test (for branch-free callers such as NeighbourList).
+    // The cells are visited in index order; a row of cells along x that does
+    // not wrap is one contiguous run of order(), read as one range.
     template <class F>
     void forCandidates(const Vec<D>& xi, const std::vector<Vec<D>>& xj, Real r, F&& f) const {
         std::array<int, D> c;
         for (int d = 0; d < D; ++d) c[d] = cellCoord(xi[d], d);
-        auto visit = [&](std::size_t cell, const Vec<D>& shift) {
-            for (std::uint32_t k = start_[cell], e = start_[cell + 1]; k < e; ++k) {
+        auto visit = [&](std::size_t first, std::size_t last, const Vec<D>& shift) {  // cells first ... last
+            for (std::uint32_t k = start_[first], e = start_[last + 1]; k < e; ++k) {
                 const std::uint32_t j = order_[k];
                 const Vec<D> xij = xi - xj[j] - shift;
                 f(j, xij, xij.squaredNorm());
             }
         };
-        // Cells as far as r reaches (one ring when r <= cell size; more for
-        // particles whose smoothing length exceeds the grid's, e.g. adaptive h).
+        // Cells as far as r reaches (one ring when r <= cell size; more for a
+        // finer grid, or for particles whose smoothing length exceeds the grid's).
         std::array<int, D> k;
         for (int d = 0; d < D; ++d) k[d] = std::max(1, static_cast<int>(std::ceil(r * inv_[d] - Real(1e-9))));
+        const bool xRun = c[0] - k[0] >= 0 || !box_.periodic[0];
+        const bool xRunHi = c[0] + k[0] < n_[0] || !box_.periodic[0];
+        const int x0 = std::max(0, c[0] - k[0]), x1 = std::min(n_[0] - 1, c[0] + k[0]);
         std::array<int, D> nc;
         Vec<D> shift;
+        auto row = [&](std::size_t base) {  // the cells along x at offset base
+            if (xRun && xRunHi) {
+                shift[0] = 0;
+                visit(base + x0, base + x1, shift);
+                return;
+            }
+            for (int ox = -k[0]; ox <= k[0]; ++ox) {
+                if (!axis(c[0] + ox, 0, nc[0], shift[0])) continue;
+                visit(base + nc[0], base + nc[0], shift);
+            }
+        };
         if constexpr (D == 2) {
             for (int oy = -k[1]; oy <= k[1]; ++oy) {
                 if (!axis(c[1] + oy, 1, nc[1], shift[1])) continue;
-                for (int ox = -k[0]; ox <= k[0]; ++ox) {
-                    if (!axis(c[0] + ox, 0, nc[0], shift[0])) continue;
-                    visit(nc[0] + n_[0] * nc[1], shift);
-                }
+                row(std::size_t(n_[0]) * nc[1]);
             }
         } else {
             for (int oz = -k[2]; oz <= k[2]; ++oz) {
                 if (!axis(c[2] + oz, 2, nc[2], shift[2])) continue;
                 for (int oy = -k[1]; oy <= k[1]; ++oy) {
                     if (!axis(c[1] + oy, 1, nc[1], shift[1])) continue;
-                    for (int ox = -k[0]; ox <= k[0]; ++ox) {
-                        if (!axis(c[0] + ox, 0, nc[0], shift[0])) continue;
-                        visit(nc[0] + n_[0] * (nc[1] + std::size_t(n_[1]) * nc[2]), shift);
-                    }
+                    row(std::size_t(n_[0]) * (nc[1] + std::size_t(n_[1]) * nc[2]));
                 }
             }
         }

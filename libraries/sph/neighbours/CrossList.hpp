@@ -63,6 +63,21 @@ public:
         entry_.swap(entry);
     }
 
+    // The targets were renumbered (new target k is old target order[k]): the
+    // entries take the new numbers, each row in index order again.
+    void permuteTargets(const std::vector<std::uint32_t>& order) {
+        std::vector<std::uint32_t> inv(order.size());
+        for (std::size_t k = 0; k < order.size(); ++k) inv[order[k]] = std::uint32_t(k);
+        const long N = long(offset_.size()) - 1;
+#pragma omp parallel for schedule(static)
+        for (long i = 0; i < N; ++i) {
+            Entry* b = entry_.data() + offset_[i];
+            Entry* e = entry_.data() + offset_[i + 1];
+            for (Entry* q = b; q != e; ++q) q->j = inv[q->j];
+            std::sort(b, e, [](const Entry& a, const Entry& c) { return a.j < c.j; });
+        }
+    }
+
     // Row i's entries are begin(i) ... begin(i + 1) - 1, in the order forEach visits them.
     std::size_t begin(std::size_t i) const { return offset_[i]; }
     std::size_t entries() const { return entry_.size(); }

@@ -50,6 +50,34 @@ public:
         }
     }
 
+    // The particles were renumbered (new particle k is old particle order[k],
+    // positions unchanged): the rows move with them and the neighbours take
+    // their new numbers, in index order again. The list stays the one built,
+    // for the same pairs, without a cell search.
+    void permute(const std::vector<std::uint32_t>& order) {
+        const std::size_t N = count_.size();
+        std::vector<std::uint32_t> inv(N);
+        for (std::size_t k = 0; k < N; ++k) inv[order[k]] = std::uint32_t(k);
+        std::vector<std::size_t> start(N + 1, 0);
+        for (std::size_t k = 0; k < N; ++k) start[k + 1] = start[k] + (start_[order[k] + 1] - start_[order[k]]);
+        std::vector<std::uint32_t> count(N), j(j_.size());
+        std::vector<std::uint8_t> image(image_.size());
+        const long n = long(N);
+#pragma omp parallel for schedule(static)
+        for (long k = 0; k < n; ++k) {
+            const std::size_t from = start_[order[k]], to = start[k];
+            count[k] = count_[order[k]];
+            for (std::uint32_t a = 0; a < count[k]; ++a) j[to + a] = inv[j_[from + a]];
+            if (!image_.empty())
+                for (std::uint32_t a = 0; a < count[k]; ++a) image[to + a] = image_[from + a];
+        }
+        count_.swap(count);
+        start_.swap(start);
+        j_.swap(j);
+        image_.swap(image);
+        sortByIndex();
+    }
+
     // The pairs of `wide` (built on the same positions for a larger radius) that
     // are now closer than r, in wide's order: a Verlet list's exact pairs of this step.
     // Rows are packed to wide's counts, not its fixed stride: the pair loops

@@ -18,11 +18,13 @@ template <int D>
 class VerletList {
 public:
     // The list radius r plus the skin (a length); the list keeps its own cells,
-    // sized to that radius and built only when the list is.
+    // half that radius wide and built only when the list is: a build then reads
+    // (5/6)^D of the candidates of cells one radius wide (0.58 in 3D), and the
+    // lists come out the same (they are put in index order).
     void setGrid(const Box<D>& box, Real r, Real skin) {
         r_ = r;
         skin_ = skin;
-        cells_.setGrid(box, r + skin);
+        cells_.setGrid(box, (r + skin) / cellsPerRadius);
     }
     Real skin() const { return skin_; }
 
@@ -43,7 +45,25 @@ public:
         return rebuilt;
     }
 
-    // The cells of the last build (cell size r + skin), for lists of other sets against these particles.
+    // The particles were renumbered (new k is old order[k], positions as they
+    // were): the list follows them instead of being built again, and stays
+    // valid while they move less than half the skin from the last build.
+    // Returns false (nothing done: build it) if the list is not of this set.
+    bool permute(const std::vector<std::uint32_t>& order) {
+        if (order.size() != x0_.size() || wide_.size() != x0_.size()) return false;
+        wide_.permute(order);
+        std::vector<Vec<D>> x0(order.size());
+        std::vector<Real> radius0(order.size());
+        for (std::size_t k = 0; k < order.size(); ++k) {
+            x0[k] = x0_[order[k]];
+            radius0[k] = radius0_[order[k]];
+        }
+        x0_.swap(x0);
+        radius0_.swap(radius0);
+        return true;
+    }
+
+    // The cells of the last build ((r + skin) / cellsPerRadius wide), for lists of other sets against these particles.
     const CellList<D>& cells() const { return cells_; }
     Real radius() const { return r_ + skin_; }
 
@@ -66,6 +86,8 @@ public:
     long builds() const { return builds_; }
     // Mean number of neighbours per particle over the updates (for ns per interaction).
     double meanNeighbours() const { return particleSteps_ > 0 ? pairSum_ / particleSteps_ : 0; }
+
+    static constexpr int cellsPerRadius = 2;
 
 private:
     // A pair not listed was at least radius_i(build) + skin apart; it is now

@@ -25,7 +25,7 @@ public:
         : s_(s), lp_(lp), g_(g), box_(box), dp_(dp), kernel_(s.hCoeff * dp), bodies_(std::move(bodies)) {
         orderCells_.setGrid(box_, kernel_.radius());
         liqPairs_.setGrid(box_, kernel_.radius(), s.neighbourSkin * kernel_.radius());
-        wallCells_.setGrid(box_, kernel_.radius() * (1 + s.neighbourSkin));
+        wallCells_.setGrid(box_, kernel_.radius() * (1 + s.neighbourSkin) / VerletList<D>::cellsPerRadius);  // as the liquid list's
         dens_ = {s.delta, kernel_.h(), lp.c0, lp.rho0, g};
         mom_ = {lp.mu, s.alpha, lp.c0, kernel_.h(), g};
         if (s.viscosity == Viscosity::laminarMonaghan) mom_.centralFactor = centralViscosityFactor<D, K>(kernel_, dp);
@@ -118,8 +118,10 @@ public:
                 }
                 halo_->appendGhosts(L);
             } else {
-                rebuild = reorder || wallsLeftSkin(p.wall);
+                rebuild = wallsLeftSkin(p.wall);
                 renumber();
+                // The lists follow the new numbering (a renumbering moves no particle).
+                if (reorder && !rebuild) rebuild = !followNumbering(orderCells_.order());
             }
             updateLists(p, rebuild, halo_ != nullptr);
         }
@@ -175,6 +177,15 @@ private:
     // less than half the skin since the build (the liquid's own list checks its half).
     bool wallsLeftSkin(const ParticleSet<D>& W) const {
         return bodies_.moving() && movedMoreThan<D>(W.x, wallAtBuild_, Real(0.5) * liqPairs_.skin());
+    }
+
+    // The liquid was renumbered: its lists are renumbered too, which costs a
+    // fraction of a build. False if they were not built for this set.
+    bool followNumbering(const std::vector<std::uint32_t>& order) {
+        if (!liqPairs_.permute(order)) return false;
+        liquidWall_.permuteQueries(order);
+        wallLiquid_.permuteTargets(order);
+        return true;
     }
 
     // A parallel run's walls were chosen again: what is kept per wall follows them.
