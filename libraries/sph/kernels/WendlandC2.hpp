@@ -15,6 +15,9 @@ public:
     explicit WendlandC2(Real h) : h_(h), invH_(1 / h) {
         const Real pi = Real(M_PI);
         sigma_ = (D == 2) ? Real(7) / (4 * pi * h * h) : Real(21) / (16 * pi * h * h * h);
+        fScale_ = Real(-5) * sigma_ * invH_ * invH_;
+        halfInvH_ = Real(0.5) * invH_;
+        twoSigmaInvH_ = 2 * sigma_ * invH_;
     }
     Real h() const { return h_; }
     Real radius() const { return supportFactor * h_; }
@@ -22,15 +25,16 @@ public:
     Real W(Real r) const {
         // Branch-free (zero beyond 2h): Verlet lists carry pairs just outside the
         // support, and a data-dependent branch there costs more than the arithmetic.
-        const Real q = r * invH_;
-        const Real t = std::max(1 - Real(0.5) * q, Real(0));
+        // (1 - q/2)^4 and sigma (2q + 1) in parallel chains, then one product.
+        const Real t = std::max(1 - halfInvH_ * r, Real(0));
         const Real t2 = t * t;
-        return sigma_ * t2 * t2 * (2 * q + 1);
+        return (t2 * t2) * (twoSigmaInvH_ * r + sigma_);
     }
     // (dW/dr)/r: dW/dq = -5 q sigma (1 - q/2)^3.
     Real F(Real r) const {
-        const Real t = std::max(1 - Real(0.5) * r * invH_, Real(0));
-        return Real(-5) * sigma_ * t * t * t * invH_ * invH_;
+        // One constant: a short chain of dependent multiplies per pair.
+        const Real t = std::max(1 - halfInvH_ * r, Real(0));
+        return (fScale_ * t) * (t * t);
     }
 
     // Same kernel for a pair smoothing length h (adaptive h, MODEL.md §9 target at low n).
@@ -38,7 +42,7 @@ public:
     static Real F(Real r, Real h) { return WendlandC2(h).F(r); }
 
 private:
-    Real h_, invH_, sigma_;
+    Real h_, invH_, sigma_, fScale_, halfInvH_, twoSigmaInvH_;
 };
 
 }  // namespace sph

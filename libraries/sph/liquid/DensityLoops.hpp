@@ -45,7 +45,7 @@ void continuityRate(ParticleSet<D>& liq, const VerletList<D>& liqPairs, const Pa
                 Real drho = liq.rho[j] - rhoi;
                 if constexpr (Diff == DensityDiffusion::Fourtakas) drho += hydro * prm.g.dot(xij);
                 // psi.gradW / r^2 with x_ji.x_ij F = -r^2 F.
-                diff -= 2 * drho * F * Vj;
+                diff -= 2 * drho * Vj * F;
             }
         });
         liquidWall.forEach(i, liq.x, wall.x, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {

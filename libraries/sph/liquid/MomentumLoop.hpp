@@ -73,7 +73,8 @@ struct MomentumPair {
         const Real s = -mj * (pi + Pj);
         const Vec<D> vij = vi - vj;
         Vec<D> acc = (s * F) * xij;
-        if constexpr (laminar) acc += (viscI * Vj * r2 * F / (r2 + eta2)) * vij;
+        // F last: the kernel (after a square root) is the longest chain of the pair.
+        if constexpr (laminar) acc += (viscI * Vj * r2 / (r2 + eta2) * F) * vij;
         if constexpr (central) acc += (centralMu * Vj * vij.dot(xij) * F / (r2 + eta2)) * xij;
         if constexpr (artificial) {
             const Real vx = vij.dot(xij);
