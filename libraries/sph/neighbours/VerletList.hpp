@@ -18,9 +18,11 @@ template <int D>
 class VerletList {
 public:
     // The list radius r plus the skin (a length); the list keeps its own cells,
-    // half that radius wide and built only when the list is: a build then reads
-    // (5/6)^D of the candidates of cells one radius wide (0.58 in 3D), and the
-    // lists come out the same (they are put in index order).
+    // a third of that radius wide and built only when the list is: a build then
+    // reads (7/9)^D of the candidates of cells one radius wide (0.47 in 3D), and
+    // the lists come out the same (they are put in index order). Measured on
+    // the 3D dam break: halves 1.17x faster searches than whole cells, thirds
+    // 1.10x faster than halves, quarters slower again (more cells to visit).
     void setGrid(const Box<D>& box, Real r, Real skin) {
         r_ = r;
         skin_ = skin;
@@ -87,7 +89,7 @@ public:
     // Mean number of neighbours per particle over the updates (for ns per interaction).
     double meanNeighbours() const { return particleSteps_ > 0 ? pairSum_ / particleSteps_ : 0; }
 
-    static constexpr int cellsPerRadius = 2;
+    static constexpr int cellsPerRadius = 3;
 
 private:
     // A pair not listed was at least radius_i(build) + skin apart; it is now
