@@ -53,29 +53,43 @@ public:
     // The particles were renumbered (new particle k is old particle order[k],
     // positions unchanged): the rows move with them and the neighbours take
     // their new numbers, in index order again. The list stays the one built,
-    // for the same pairs, without a cell search.
-    void permute(const std::vector<std::uint32_t>& order) {
-        const std::size_t N = count_.size();
-        std::vector<std::uint32_t> inv(N);
+    // for the same pairs, without a cell search. In place (the rows follow the
+    // permutation's cycles through one spare row), so that the peak memory is
+    // the list's own; false (nothing done) for a list of packed rows.
+    bool permute(const std::vector<std::uint32_t>& order) {
+        const std::size_t N = count_.size(), stride = std::size_t(cap_) + 1;
+        if (order.size() != N || start_.size() != N + 1 || start_[N] != N * stride) return false;
+        std::vector<std::uint32_t> inv(N), rowJ(stride);
+        std::vector<std::uint8_t> rowImage(image_.empty() ? 0 : stride), done(N, 0);
         for (std::size_t k = 0; k < N; ++k) inv[order[k]] = std::uint32_t(k);
-        std::vector<std::size_t> start(N + 1, 0);
-        for (std::size_t k = 0; k < N; ++k) start[k + 1] = start[k] + (start_[order[k] + 1] - start_[order[k]]);
-        std::vector<std::uint32_t> count(N), j(j_.size());
-        std::vector<std::uint8_t> image(image_.size());
+        // Row k takes old row order[k]: walk each cycle k -> order[k] -> ...
+        for (std::size_t first = 0; first < N; ++first) {
+            if (done[first]) continue;
+            std::copy_n(&j_[first * stride], stride, rowJ.begin());
+            if (!image_.empty()) std::copy_n(&image_[first * stride], stride, rowImage.begin());
+            const std::uint32_t firstCount = count_[first];
+            std::size_t k = first;
+            for (;;) {
+                done[k] = 1;
+                const std::size_t from = order[k];
+                if (from == first) break;
+                std::copy_n(&j_[from * stride], stride, &j_[k * stride]);
+                if (!image_.empty()) std::copy_n(&image_[from * stride], stride, &image_[k * stride]);
+                count_[k] = count_[from];
+                k = from;
+            }
+            std::copy_n(rowJ.begin(), stride, &j_[k * stride]);
+            if (!image_.empty()) std::copy_n(rowImage.begin(), stride, &image_[k * stride]);
+            count_[k] = firstCount;
+        }
         const long n = long(N);
 #pragma omp parallel for schedule(static)
         for (long k = 0; k < n; ++k) {
-            const std::size_t from = start_[order[k]], to = start[k];
-            count[k] = count_[order[k]];
-            for (std::uint32_t a = 0; a < count[k]; ++a) j[to + a] = inv[j_[from + a]];
-            if (!image_.empty())
-                for (std::uint32_t a = 0; a < count[k]; ++a) image[to + a] = image_[from + a];
+            std::uint32_t* j = &j_[std::size_t(k) * stride];
+            for (std::uint32_t a = 0; a < count_[k]; ++a) j[a] = inv[j[a]];
         }
-        count_.swap(count);
-        start_.swap(start);
-        j_.swap(j);
-        image_.swap(image);
         sortByIndex();
+        return true;
     }
 
     // The pairs of `wide` (built on the same positions for a larger radius) that

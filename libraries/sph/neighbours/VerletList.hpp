@@ -52,8 +52,7 @@ public:
     // valid while they move less than half the skin from the last build.
     // Returns false (nothing done: build it) if the list is not of this set.
     bool permute(const std::vector<std::uint32_t>& order) {
-        if (order.size() != x0_.size() || wide_.size() != x0_.size()) return false;
-        wide_.permute(order);
+        if (order.size() != x0_.size() || wide_.size() != x0_.size() || !wide_.permute(order)) return false;
         std::vector<Vec<D>> x0(order.size());
         std::vector<Real> radius0(order.size());
         for (std::size_t k = 0; k < order.size(); ++k) {
