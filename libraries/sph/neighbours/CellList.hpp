@@ -1,6 +1,7 @@
 #pragma once
 // Cell-linked list: O(N) neighbour search by counting sort of particles into a
-// uniform grid of cells no smaller than the kernel support. Periodic axes wrap,
+// uniform grid of cells (as wide as the search radius, or a fraction of it: a finer grid reads
+// fewer candidates, several cells deep). Periodic axes wrap,
 // with the image shift applied once per visited cell, not per pair.
 #include "sph/core/Types.hpp"
 
