@@ -23,8 +23,9 @@ public:
     LiquidModel(const Schemes& s, const LiquidProperties& lp, const Vec<D>& g, const Box<D>& box, Real dp,
                 WallBodies<D> bodies = {})
         : s_(s), lp_(lp), g_(g), box_(box), dp_(dp), kernel_(s.hCoeff * dp), bodies_(std::move(bodies)) {
-        // Half the support: about the list's cells, so a build finds the neighbours nearly in
-        // index order; independent of the skin, so the numbering (and the sums) are too.
+        // Cells of the support over cellsPerRadius: about the list's, so a build finds the
+        // neighbours nearly in index order; independent of the skin, so the numbering
+        // (and the sums) are too.
         orderCells_.setGrid(box_, kernel_.radius() / VerletList<D>::cellsPerRadius);
         liqPairs_.setGrid(box_, kernel_.radius(), s.neighbourSkin * kernel_.radius());
         wallCells_.setGrid(box_, kernel_.radius() * (1 + s.neighbourSkin) / VerletList<D>::cellsPerRadius);  // as the liquid list's
