@@ -12,6 +12,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <map>
+#include <regex>
 #include <sstream>
 
 using namespace sph;
@@ -35,6 +36,7 @@ struct CoupledCase {
     std::string wallMotion;    // constant/wallMotion (none when empty); the floor is body 0
     std::string paddle;        // a wall region inside the soil, body 1 (none when empty): "min (..); max (..);"
     std::string functions;     // controlDict's functions { } (none when empty)
+    std::string schemes;       // more sphSchemes entries
 };
 
 void writeCoupledCase(const TempDir& c, const CoupledCase& k) {
@@ -59,7 +61,7 @@ void writeCoupledCase(const TempDir& c, const CoupledCase& k) {
     text.replace(text.find("liquidSph"), 9, "soilWaterSph");
     c.write("system/controlDict", text);
     c.write("system/sphSchemes", header("sphSchemes") + "kernel WendlandC2;\nsmoothingLength 1.5;\ndensityMethod continuity;\n"
-                                     "densityDiffusion { type Fourtakas; delta 0.1; }\nviscosity { type laminarArtificial; alpha 0.02; }\n");
+                                     "densityDiffusion { type Fourtakas; delta 0.1; }\nviscosity { type laminarArtificial; alpha 0.02; }\n" + k.schemes);
     c.write("constant/g", gravity(0, -g0));
     c.write("constant/liquidProperties", liquidProperties(rhoW, 1e-3, 20));
     std::ostringstream dom;
@@ -295,6 +297,38 @@ TEST_CASE("water in a moving soil: a paddle turns through saturated soil, and a 
     REQUIRE(load.count("paddle_Tz[N.m]"));
     CHECK(load.at("paddle_Tz[N.m]") < 0);
     CHECK(load.at("paddle_power[W]") < 0);
+}
+
+TEST_CASE("water in a moving soil: renumbered lists follow the particles, and the skin does not change the result", "[soil][coupled][walls]") {
+    // Every 5 steps both phases are renumbered in cell order. The lists follow
+    // the new numbers instead of being built again (the soil's pairs, the
+    // liquid's, and the soil-liquid lists both ways, with their link); a wrong
+    // entry would show against the run with no skin, which builds every step.
+    CoupledCase k;
+    k.law = "type DruckerPrager; E 1e6; nu 0.3; phi 30; c 0;";
+    k.mobileSoil = "initialStress geostatic;";
+    k.paddle = "min (0.006 0.018); max (0.014 0.022);";
+    k.wallMotion = "paddle { body 1; type rotating; origin (0.01 0.02); omega 20; }\n";
+    k.endTime = 0.01;
+    TempDir rebuilt("coupledSkin0"), kept("coupledSkin");
+    k.schemes = "reorderInterval 5;\nneighbourSkin 0;\n";
+    writeCoupledCase(rebuilt, k);
+    k.schemes = "reorderInterval 5;\nneighbourSkin 0.2;\n";
+    writeCoupledCase(kept, k);
+    const auto r0 = run(rebuilt), r1 = run(kept);
+    INFO(r1.output);
+    REQUIRE(r0.exitCode == 0);
+    REQUIRE(r1.exitCode == 0);
+    for (const char* f : {"0.01/solid", "0.01/liquid", "0.01/wall"}) {
+        INFO(f);
+        CHECK(kept.read(f) == rebuilt.read(f));
+    }
+    std::smatch m;
+    REQUIRE(std::regex_search(r1.output, m, std::regex(R"(Steps (\d+),[^\n]*\nNeighbour list: (\d+) builds[^\n]*, (\d+) of the solid and wall neighbours\nNeighbour list: (\d+) builds)")));
+    const long renumberings = std::stol(m[1]) / 5;
+    INFO("renumberings " << renumberings << ", builds: liquid " << m[2] << ", soil-liquid " << m[3] << ", soil " << m[4]);
+    CHECK(renumberings > 30);
+    for (int g = 2; g <= 4; ++g) CHECK(3 * std::stol(m[g]) < renumberings);
 }
 
 TEST_CASE("water in a moving soil: what it cannot run is refused, naming the file and the entry", "[soil][coupled][input]") {

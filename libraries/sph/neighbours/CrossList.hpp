@@ -81,6 +81,7 @@ public:
     // Row i's entries are begin(i) ... begin(i + 1) - 1, in the order forEach visits them.
     std::size_t begin(std::size_t i) const { return offset_[i]; }
     std::size_t entries() const { return entry_.size(); }
+    std::size_t rows() const { return offset_.empty() ? 0 : offset_.size() - 1; }
     static constexpr std::size_t none = std::size_t(-1);
     // The entry of target j in row i, or none.
     std::size_t find(std::size_t i, std::uint32_t j) const {

@@ -80,6 +80,7 @@ public:
             typename Timers::Scope t(this->timers_, "soil");
             soil_.drift(p, time, dt, index, rep, false);
             if (rep.nonFinite) return;
+            liquid_.followSoil(soil_.renumbering());
             soil_.advanceStress(p, dt);
         }
         {

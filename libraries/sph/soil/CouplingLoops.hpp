@@ -38,16 +38,44 @@ struct DragExchange {
     SoilPairWeights kept;
     std::vector<std::size_t> soilEntry;
     void resize(std::size_t n) { J.resize(n); weight.resize(n); hs.resize(n); }
-    // After the lists are built: entry k of solidLiq row j is entry soilEntry[k] of liqSolid (CrossList::none: not listed there).
+    // After the lists are built or renumbered: entry k of solidLiq row j is
+    // entry soilEntry[k] of liqSolid (CrossList::none: not listed there).
+    // liqSolid is transposed by a counting sort, which leaves each soil
+    // particle's liquid neighbours in index order as solidLiq's rows are, and
+    // the two are merged: linear in the entries (a search per entry was 3 % of
+    // the paddle mixer's run, at every build and renumbering).
     void link(const CrossList<D>& solidLiq, const CrossList<D>& liqSolid, std::size_t nSolid) {
         soilEntry.resize(solidLiq.entries());
+        start_.assign(nSolid + 1, 0);
+        const std::size_t nLiquid = liqSolid.rows();
+        for (std::size_t i = 0; i < nLiquid; ++i)
+            liqSolid.forEachEntry(i, [&](std::size_t, std::uint32_t j) { ++start_[j + 1]; });
+        for (std::size_t j = 0; j < nSolid; ++j) start_[j + 1] += start_[j];
+        byLiquid_.resize(liqSolid.entries());
+        fill_.assign(start_.begin(), start_.end() - 1);
+        for (std::size_t i = 0; i < nLiquid; ++i)
+            liqSolid.forEachEntry(i, [&](std::size_t k, std::uint32_t j) { byLiquid_[fill_[j]++] = {std::uint32_t(i), k}; });
         const long N = static_cast<long>(nSolid);
 #pragma omp parallel for schedule(static)
-        for (long j = 0; j < N; ++j)
-            solidLiq.forEachEntry(std::size_t(j), [&](std::size_t k, std::uint32_t i) { soilEntry[k] = liqSolid.find(i, std::uint32_t(j)); });
+        for (long j = 0; j < N; ++j) {
+            std::size_t b = start_[j];
+            const std::size_t e = start_[j + 1];
+            solidLiq.forEachEntry(std::size_t(j), [&](std::size_t k, std::uint32_t i) {
+                while (b < e && byLiquid_[b].i < i) ++b;
+                soilEntry[k] = b < e && byLiquid_[b].i == i ? byLiquid_[b].k : CrossList<D>::none;
+            });
+        }
     }
     // W(r_ij, h_s,i) of entry k of solidLiq (0 beyond i's support).
     Real soilSideW(std::size_t k) const { return soilEntry[k] == CrossList<D>::none ? Real(0) : kept.W[soilEntry[k]]; }
+
+private:
+    struct LiquidEntry {
+        std::uint32_t i;  // the liquid particle
+        std::size_t k;    // its entry in liqSolid
+    };
+    std::vector<std::size_t> start_, fill_;  // link(): the transposed rows
+    std::vector<LiquidEntry> byLiquid_;
 };
 
 // Half kick of the liquid, tau, with the drag towards the moving soil (beta: the drag rate per liquid particle).

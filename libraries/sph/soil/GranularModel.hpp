@@ -132,17 +132,28 @@ public:
         }
         typename Timers::Scope t(this->timers_, "neighbour search");
         const bool reorder = s_.reorderInterval > 0 && index % s_.reorderInterval == 0;
+        renumbered_ = false;
+        bool rebuild = wallsLeftSkin(p.wall);
         if (reorder) {
             orderCells_.build(S.x);
-            const auto order = orderCells_.order();
+            const auto& order = orderCells_.order();
             S.permute(order);
             if (poreAcc_.size() == order.size()) {  // the pore force follows its particle (the walls read it before it is renewed)
                 std::vector<Vec<D>> moved(order.size());
                 for (std::size_t k = 0; k < order.size(); ++k) moved[k] = poreAcc_[order[k]];
                 poreAcc_.swap(moved);
             }
+            renumbered_ = true;
+            // The lists follow the new numbering (a renumbering moves no particle).
+            if (!rebuild) rebuild = !followNumbering(order);
         }
-        updateLists(p, reorder || wallsLeftSkin(p.wall));
+        updateLists(p, rebuild);
+    }
+    // The numbering this step's drift gave the soil (new k is old order[k]),
+    // for a coupled liquid's lists of soil neighbours; empty if it kept its numbers.
+    const std::vector<std::uint32_t>& renumbering() const {
+        static const std::vector<std::uint32_t> none;
+        return renumbered_ ? orderCells_.order() : none;
     }
     // The stress and the density (hence the porosity) from the half-step velocity.
     void advanceStress(Particles<D>& p, Real dt) {
@@ -237,6 +248,14 @@ private:
         wallSoil_.build(p.wall.x, p.solid.x, pairs_.cells(), r);
         soilWall_.build(p.solid.x, p.wall.x, wallCells_, r);
     }
+    // The soil was renumbered: its lists are renumbered too, which costs a
+    // fraction of a build. False if they were not built for this set.
+    bool followNumbering(const std::vector<std::uint32_t>& order) {
+        if (!pairs_.permute(order)) return false;
+        soilWall_.permuteQueries(order);
+        wallSoil_.permuteTargets(order);
+        return true;
+    }
     bool wallsLeftSkin(const ParticleSet<D>& W) const {
         return bodies_.moving() && movedMoreThan<D>(W.x, wallAtBuild_, Real(0.5) * pairs_.skin());
     }
@@ -282,6 +301,7 @@ private:
     soil::SkeletonPairState<D> soilState_, wallState_;
     std::vector<Vec<D>> poreAcc_;  // grad p/rho_s (empty: dry)
     std::vector<Real> share_;      // soilShares()
+    bool renumbered_ = false;      // by this step's drift (renumbering())
     static constexpr const char* poreField[3] = {"poreGradientX", "poreGradientY", "poreGradientZ"};  // grad p/rho_s [m/s^2]
     std::vector<Vec<D>> waterX_;   // for the geostatic start only
     Real rhoW_ = 0;                // the liquid's rest density (0: dry)

@@ -158,6 +158,18 @@ public:
             forces(p);
         }
     }
+    // A moving soil was renumbered by its drift (new k is old order[k]; empty:
+    // not renumbered): the lists that hold soil particles follow it, so the
+    // next neighbour search need not build them again.
+    void followSoil(const std::vector<std::uint32_t>& order) {
+        if (order.empty() || solidX0_.size() != order.size()) return;  // not built for this set: the size check rebuilds
+        solidLiq_.permuteQueries(order);
+        liqSolid_.permuteTargets(order);
+        std::vector<Vec<D>> x0(order.size());
+        for (std::size_t k = 0; k < order.size(); ++k) x0[k] = solidX0_[order[k]];
+        solidX0_.swap(x0);
+        relink_ = true;
+    }
     // A moving soil's share of the last half kick's drag (minus the liquid's, CouplingLoops.hpp).
     void dragReaction(Particles<D>& p) {
         typename Timers::Scope t(this->timers_, "integration");
@@ -350,9 +362,11 @@ private:
         hMax_ = hMax;
         liqCells_.build(L.x);
         const bool renumber = reorder && s_.reorderInterval > 0 && index % s_.reorderInterval == 0;
+        bool unfollowed = false;  // renumbered, and the liquid's own list was not of this set
         if (renumber) {
             const auto order = liqCells_.order();
             L.permute(order);
+            unfollowed = !liqList_.permute(order);
             // New particle k is old order[k]: what is stored per particle follows.
             auto follow = [&order](auto& v) {
                 auto g = v;
@@ -360,12 +374,16 @@ private:
                 v.swap(g);
             };
             follow(w_.h);
-            // The fixed neighbours move with their liquid particle: no rebuild.
+            // The soil and wall neighbours move with their liquid particle: no rebuild.
             if (fixedX0_.size() == order.size()) {
                 liqSolid_.permuteQueries(order);
                 liqWall_.permuteQueries(order);
                 follow(fixedX0_);
                 follow(fixedH0_);
+                if (mobile_) {
+                    solidLiq_.permuteTargets(order);
+                    relink_ = true;
+                }
             }
             liqCells_.build(L.x);
         }
@@ -373,8 +391,8 @@ private:
             // One Verlet list for the liquid-liquid loops (water content,
             // continuity, forces); each pair still checks its own (h_i + h_j)/2.
             const Real hm = hMax_;
-            liqList_.update(L.x, [&](std::size_t i) { return K::supportFactor * Real(0.5) * (w_.h[i] + hm); }, renumber || !reorder);
-            updateFixedNeighbours(p, !reorder || (mobile_ && renumber));  // a moving soil is renumbered with the liquid
+            liqList_.update(L.x, [&](std::size_t i) { return K::supportFactor * Real(0.5) * (w_.h[i] + hm); }, unfollowed || !reorder);
+            updateFixedNeighbours(p, !reorder);
         }
     }
 
@@ -399,7 +417,12 @@ private:
             if (movingWalls_) m += maxDisplacement(p.wall.x, wallX0_);
             rebuild = m > skin;
         }
-        if (!rebuild) return;
+        if (!rebuild) {
+            if (relink_) exchange_.link(solidLiq_, liqSolid_, p.solid.size());  // renumbered lists: new entries
+            relink_ = false;
+            return;
+        }
+        relink_ = false;
         fixedX0_ = L.x;
         fixedH0_ = w_.h;
         if (movingWalls_) wallX0_ = p.wall.x;
@@ -548,6 +571,7 @@ private:
     std::vector<Vec<D>> fixedX0_;
     std::vector<Real> fixedH0_;
     std::vector<Vec<D>> solidX0_;      // a moving soil's positions at the lists' build
+    bool relink_ = false;              // the lists were renumbered since exchange_ was linked
     std::vector<Vec<D>> wallX0_;       // moving walls' positions at the lists' build
     bool movingWalls_ = false;
     long fixedBuilds_ = 0;
