@@ -25,9 +25,11 @@ add_compile_options(-Wall -Wextra)
 
 # -DSOILSPH_SANITIZE=ON: everything built with AddressSanitizer and
 # UndefinedBehaviorSanitizer, any report fatal (CI runs the test suite so).
+# The debug information is the build type's: CI's -g1 (line tables, enough
+# for the reports' file:line) builds in two thirds of the time of full -g.
 option(SOILSPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(SOILSPH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 

@@ -22,10 +22,14 @@ add_library(sphCore SHARED
     sph/seepage/SeepageSolver.cpp
     sph/solver/CaseRunner.cpp
     sph/solver/LiquidSolver.cpp
+    sph/solver/NewLiquidModel.cpp
     sph/soil/DragLaw.cpp
     sph/soil/ConductivityLaw.cpp
     sph/soil/ConstitutiveLaw.cpp
     sph/soil/GreenAmpt.cpp
+    sph/soil/NewCoupledSoilWaterModel.cpp
+    sph/soil/NewGranularModel.cpp
+    sph/soil/NewSoilWaterModel.cpp
     sph/soil/PermeabilityLaw.cpp
     sph/soil/SkeletonProperties.cpp
     sph/soil/SoilProperties.cpp

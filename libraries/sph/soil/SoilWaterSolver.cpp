@@ -5,12 +5,11 @@
 #include "sph/dictionary/InputError.hpp"
 #include "sph/kernels/KernelList.hpp"
 #include "sph/solver/CaseRunner.hpp"
-#include "sph/solver/LiquidModel.hpp"
-#include "sph/soil/CoupledSoilWaterModel.hpp"
-#include "sph/soil/GranularModel.hpp"
+#include "sph/solver/NewLiquidModel.hpp"
+#include "sph/soil/NewSoilModels.hpp"
 #include "sph/soil/SkeletonProperties.hpp"
-#include "sph/soil/SoilWaterModel.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -37,12 +36,7 @@ std::unique_ptr<StepModel<D>> makeSoilWaterModel(const std::string& caseDir, Rea
     }
     if (sk.mobile && p.liquid.empty()) {
         rejectOutflowBuffer(caseDir, "the outflow buffer is an open boundary for water, and this dry soil case has no liquid; remove the entry");
-        withKernel<D>(s.kernel, s.hCoeff * dp, [&](auto kernel) {
-            auto m = std::make_unique<GranularModel<D, decltype(kernel)>>(s, sk, g, box, dp, WallBodies<D>::read(caseDir));
-            m->setMaxCo(tc.maxCo);
-            model = std::move(m);
-        });
-        return model;
+        return newGranularModel<D>(s, sk, g, box, dp, WallBodies<D>::read(caseDir), tc.maxCo);
     }
     const LiquidProperties lp = LiquidProperties::read(Dictionary::fromFile(caseDir + "/constant/liquidProperties"));
 
@@ -52,12 +46,7 @@ std::unique_ptr<StepModel<D>> makeSoilWaterModel(const std::string& caseDir, Rea
         rejectOutflowBuffer(caseDir, "the outflow buffer is an open boundary for flow out of soil, and this case has no solid "
                                      "particles (it runs the liquid model); remove the entry");
         std::cout << "No solid particles: running the liquid model (no soil terms)\n";
-        withKernel<D>(s.kernel, s.hCoeff * dp, [&](auto kernel) {
-            auto m = std::make_unique<LiquidModel<D, decltype(kernel)>>(s, lp, g, box, dp, WallBodies<D>::read(caseDir));
-            m->setMaxCo(tc.maxCo);
-            model = std::move(m);
-        });
-        return model;
+        return newLiquidModel<D>(s, lp, g, box, dp, WallBodies<D>::read(caseDir), tc.maxCo);
     }
     if (s.viscosity == Viscosity::laminarMonaghan)
         throw InputError("viscosity laminarMonaghan is a liquid scheme; the two-phase model uses laminar (Morris) or "
@@ -83,19 +72,9 @@ std::unique_ptr<StepModel<D>> makeSoilWaterModel(const std::string& caseDir, Rea
         if (!sp.porosityCorrection)
             throw InputError("a moving soil needs the porosity-corrected density (model improved): the liquid's EOS reads the "
                              "soil's moving porosity", spFile, Dictionary::fromFile(spFile).lineOf("model"));
-        withKernel<D>(s.kernel, s.hCoeff * dp, [&](auto kernel) {
-            using Kn = decltype(kernel);
-            auto m = std::make_unique<CoupledSoilWaterModel<D, Kn>>(SoilWaterModel<D, Kn>(s, lp, sp, g, box, dp, form, true),
-                                                                    GranularModel<D, Kn>(s, sk, g, box, dp, WallBodies<D>::read(caseDir)));
-            m->setMaxCo(tc.maxCo);
-            model = std::move(m);
-        });
+        model = newCoupledSoilWaterModel<D>(s, lp, sp, sk, g, box, dp, form, WallBodies<D>::read(caseDir), tc.maxCo);
     } else {
-        withKernel<D>(s.kernel, s.hCoeff * dp, [&](auto kernel) {
-            auto m = std::make_unique<SoilWaterModel<D, decltype(kernel)>>(s, lp, sp, g, box, dp, form);
-            m->setMaxCo(tc.maxCo);
-            model = std::move(m);
-        });
+        model = newSoilWaterModel<D>(s, lp, sp, g, box, dp, form, tc.maxCo);
     }
     // Log the permeability in both units (MODEL.md §5).
     if (!p.solid.empty() && p.solid.extra.count("conductivity")) {

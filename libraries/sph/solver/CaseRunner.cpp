@@ -141,7 +141,12 @@ Box<D> readDomain(const std::string& caseDir, const Particles<D>& p, Real h) {
         }
         for (Phase ph : allPhases)
             for (const auto& x : p[ph].x)
-                if (!box.contains(x)) d.fail("min", std::string("a ") + phaseName(ph) + " particle lies outside the domain");
+                if (!box.contains(x)) {
+                    std::ostringstream o;
+                    o << "a " << phaseName(ph) << " particle at (" << x.transpose() << ") lies outside the domain (" << box.lo.transpose()
+                      << ") - (" << box.hi.transpose() << "): widen min and max to hold every particle of the start folder";
+                    d.fail("min", o.str());
+                }
     } else {
         // Room for splashes: a quarter of the largest extent on every side.
         const Real ext = (hi - lo).maxCoeff();
