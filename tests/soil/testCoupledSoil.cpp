@@ -37,17 +37,27 @@ struct CoupledCase {
     std::string paddle;        // a wall region inside the soil, body 1 (none when empty): "min (..); max (..);"
     std::string functions;     // controlDict's functions { } (none when empty)
     std::string schemes;       // more sphSchemes entries
+    bool threeD = false;       // a 3D column, width x width across (periodic in x and y), up along z
 };
 
 void writeCoupledCase(const TempDir& c, const CoupledCase& k) {
     std::ostringstream fill;
     fill.precision(17);
-    fill << header("fillDict") << "dimension 2;\ndp " << k.dp << ";\nregions\n{\n";
+    // Corners of a layer from height a to b over the whole width (2D: x; 3D: x and y).
+    auto at = [&](Real x, Real z) {
+        std::ostringstream o;
+        o.precision(17);
+        o << "(" << x << " ";
+        if (k.threeD) o << x << " ";
+        o << z << ")";
+        return o.str();
+    };
+    fill << header("fillDict") << "dimension " << (k.threeD ? 3 : 2) << ";\ndp " << k.dp << ";\nregions\n{\n";
     if (!k.periodicY)
-        fill << "    floor { shape box; min (0 " << -4 * k.dp << "); max (" << k.width << " 0); phase wall; mode fill; fields { body 0; } }\n";
-    fill << "    soil { shape box; min (0 0); max (" << k.width << " " << k.soilHeight << "); phase solid; mode fill; porosity " << k.n
+        fill << "    floor { shape box; min " << at(0, -4 * k.dp) << "; max " << at(k.width, 0) << "; phase wall; mode fill; fields { body 0; } }\n";
+    fill << "    soil { shape box; min " << at(0, 0) << "; max " << at(k.width, k.soilHeight) << "; phase solid; mode fill; porosity " << k.n
          << "; soilDensity " << rhoS << "; hydraulicConductivity " << k.K << "; }\n"
-         << "    water { shape box; min (0 0); max (" << k.width << " " << k.waterHeight << "); phase liquid; mode fill; velocity "
+         << "    water { shape box; min " << at(0, 0) << "; max " << at(k.width, k.waterHeight) << "; phase liquid; mode fill; velocity "
          << k.waterVelocity << (k.periodicY ? "" : "; hydrostatic yes") << "; }\n";
     if (!k.paddle.empty()) fill << "    paddle { shape box; " << k.paddle << " phase wall; mode fill; fields { body 1; } }\n";
     fill << "}\n";
@@ -62,12 +72,12 @@ void writeCoupledCase(const TempDir& c, const CoupledCase& k) {
     c.write("system/controlDict", text);
     c.write("system/sphSchemes", header("sphSchemes") + "kernel WendlandC2;\nsmoothingLength 1.5;\ndensityMethod continuity;\n"
                                      "densityDiffusion { type Fourtakas; delta 0.1; }\nviscosity { type laminarArtificial; alpha 0.02; }\n" + k.schemes);
-    c.write("constant/g", gravity(0, -g0));
+    c.write("constant/g", k.threeD ? header("g") + "dimensions [0 1 -2 0 0 0 0];\nvalue (0 0 " + std::to_string(-g0) + ");\n" : gravity(0, -g0));
     c.write("constant/liquidProperties", liquidProperties(rhoW, 1e-3, 20));
     std::ostringstream dom;
     dom << header("domain");
-    if (k.periodicY) dom << "min (0 0);\nmax (" << k.width << " " << k.waterHeight << ");\nperiodic (x y);\n";
-    else dom << "min (0 " << -6 * k.dp << ");\nmax (" << k.width << " " << 2 * k.waterHeight << ");\nperiodic (x);\n";
+    if (k.periodicY) dom << "min " << at(0, 0) << ";\nmax " << at(k.width, k.waterHeight) << ";\nperiodic (x y" << (k.threeD ? " z" : "") << ");\n";
+    else dom << "min " << at(0, -6 * k.dp) << ";\nmax " << at(k.width, 2 * k.waterHeight) << ";\nperiodic (x" << (k.threeD ? " y" : "") << ");\n";
     c.write("constant/domain", dom.str());
     c.write("constant/soilProperties", header("soilProperties") + "model " + k.model + ";\nadaptiveSmoothing yes;\nskeleton elastoplastic;\n"
                                            "constitutiveLaw { " + k.law + " }\nmobileSoil { " + k.mobileSoil + " }\n");
@@ -92,14 +102,16 @@ std::map<std::string, Real> lastLoads(const TempDir& c, const std::string& name)
 
 RunResult run(const TempDir& c, bool fill = true) { return runSoilWaterSph(c.str(), fill); }
 
-template <Phase P>
-ParticleSet<2> phaseAt(const TempDir& c, const std::string& time, const char* name) {
-    ParticleSet<2> s(P);
-    readParticleFile<2>((c / time / name).string(), s);
+template <Phase P, int D = 2>
+ParticleSet<D> phaseAt(const TempDir& c, const std::string& time, const char* name) {
+    ParticleSet<D> s(P);
+    readParticleFile<D>((c / time / name).string(), s);
     return s;
 }
-ParticleSet<2> soilAt(const TempDir& c, const std::string& t) { return phaseAt<Phase::solid>(c, t, "solid"); }
-ParticleSet<2> liquidAt(const TempDir& c, const std::string& t) { return phaseAt<Phase::liquid>(c, t, "liquid"); }
+template <int D = 2>
+ParticleSet<D> soilAt(const TempDir& c, const std::string& t) { return phaseAt<Phase::solid, D>(c, t, "solid"); }
+template <int D = 2>
+ParticleSet<D> liquidAt(const TempDir& c, const std::string& t) { return phaseAt<Phase::liquid, D>(c, t, "liquid"); }
 
 // Runs k to its endTime in `whole`, and in `parts` to `split` and then on
 // from that time folder: the restart must say so, and `files` match byte for byte.
@@ -297,6 +309,51 @@ TEST_CASE("water in a moving soil: a paddle turns through saturated soil, and a 
     REQUIRE(load.count("paddle_Tz[N.m]"));
     CHECK(load.at("paddle_Tz[N.m]") < 0);
     CHECK(load.at("paddle_power[W]") < 0);
+}
+
+TEST_CASE("water in a moving soil in 3D: a paddle turns about x through saturated soil, and the skin changes the result by round-off only", "[soil][coupled][walls]") {
+    // The 3D path of the coupled model (drumMixer3D's): a column periodic in x
+    // and y, a paddle across x turning about the x axis inside the soil, both
+    // phases renumbered every 5 steps; a list kept over several steps gives the
+    // results of lists built every step.
+    CoupledCase k;
+    k.threeD = true;
+    k.waterVelocity = "(0 0 0)";
+    k.width = 0.012;
+    k.soilHeight = 0.02;
+    k.waterHeight = 0.03;
+    k.law = "type DruckerPrager; E 1e6; nu 0.3; phi 30; c 0;";
+    k.mobileSoil = "initialStress geostatic;";
+    k.paddle = "min (0.002 0.002 0.008); max (0.01 0.01 0.012);";
+    k.wallMotion = "paddle { body 1; type rotating; origin (0.006 0.006 0.01); axis (1 0 0); omega 20; }\n"
+                   "floor { body 0; type fixed; origin (0.006 0.006 0.01); }\n";
+    k.functions = "loads { type wallForces; writeControl timeStep; writeInterval 10; }";
+    k.endTime = 0.004;
+    TempDir rebuilt("coupled3DSkin0"), kept("coupled3DSkin");
+    k.schemes = "reorderInterval 5;\nneighbourSkin 0;\n";
+    writeCoupledCase(rebuilt, k);
+    k.schemes = "reorderInterval 5;\nneighbourSkin 0.2;\n";
+    writeCoupledCase(kept, k);
+    const auto r0 = run(rebuilt), r1 = run(kept);
+    INFO(r1.output);
+    REQUIRE(r0.exitCode == 0);
+    REQUIRE(r1.exitCode == 0);
+    // Not the same bytes, as in 2D: in 3D with a turning wall the two differ by
+    // round-off (the first difference, 1 ulp in a soil particle's pore force
+    // above the paddle, after 3 steps; the same at d7d1daa). A missing pair
+    // would move a particle by far more than 1e-9 m in 0.004 s.
+    for (const auto& [a, b] : {std::pair{soilAt<3>(kept, "0.004"), soilAt<3>(rebuilt, "0.004")},
+                               std::pair{liquidAt<3>(kept, "0.004"), liquidAt<3>(rebuilt, "0.004")}}) {
+        REQUIRE(a.size() == b.size());
+        Real dx = 0;
+        for (std::size_t i = 0; i < a.size(); ++i) dx = std::max(dx, (a.x[i] - b.x[i]).norm());
+        CHECK(dx < 1e-9);
+    }
+    const auto load = lastLoads(kept, "loads");
+    REQUIRE(load.count("paddle_Tx[N.m]"));
+    CHECK(load.at("paddle_Tx[N.m]") < 0);  // the mixture resists the turn about +x
+    CHECK(load.at("paddle_power[W]") < 0);
+    CHECK_THAT(r1.output, Contains("particles lost 0"));
 }
 
 TEST_CASE("water in a moving soil: renumbered lists follow the particles, and the skin does not change the result", "[soil][coupled][walls]") {
