@@ -136,6 +136,22 @@ void checkRestart(const TempDir& whole, const TempDir& parts, CoupledCase k, Rea
     }
 }
 
+// Runs k with the particles renumbered every 5 steps, in `rebuilt` with no
+// neighbour-list skin (every list built every step) and in `kept` with a skin
+// of 0.2 of the support; returns the second run.
+RunResult runTwoSkins(CoupledCase k, const TempDir& rebuilt, const TempDir& kept) {
+    k.schemes = "reorderInterval 5;\nneighbourSkin 0;\n";
+    writeCoupledCase(rebuilt, k);
+    k.schemes = "reorderInterval 5;\nneighbourSkin 0.2;\n";
+    writeCoupledCase(kept, k);
+    const auto r0 = run(rebuilt), r1 = run(kept);
+    INFO(r0.output);
+    REQUIRE(r0.exitCode == 0);
+    INFO(r1.output);
+    REQUIRE(r1.exitCode == 0);
+    return r1;
+}
+
 Vec<2> momentum(const ParticleSet<2>& a, const ParticleSet<2>& b) {
     Vec<2> P = Vec<2>::Zero();
     for (const auto* s : {&a, &b})
@@ -330,14 +346,7 @@ TEST_CASE("water in a moving soil in 3D: a paddle turns about x through saturate
     k.functions = "loads { type wallForces; writeControl timeStep; writeInterval 10; }";
     k.endTime = 0.004;
     TempDir rebuilt("coupled3DSkin0"), kept("coupled3DSkin");
-    k.schemes = "reorderInterval 5;\nneighbourSkin 0;\n";
-    writeCoupledCase(rebuilt, k);
-    k.schemes = "reorderInterval 5;\nneighbourSkin 0.2;\n";
-    writeCoupledCase(kept, k);
-    const auto r0 = run(rebuilt), r1 = run(kept);
-    INFO(r1.output);
-    REQUIRE(r0.exitCode == 0);
-    REQUIRE(r1.exitCode == 0);
+    const RunResult r1 = runTwoSkins(k, rebuilt, kept);
     // Not the same bytes, as in 2D: in 3D with a turning wall the two differ by
     // round-off (the first difference, 1 ulp in a soil particle's pore force
     // above the paddle, after 3 steps; the same at d7d1daa). A missing pair
@@ -368,14 +377,7 @@ TEST_CASE("water in a moving soil: renumbered lists follow the particles, and th
     k.wallMotion = "paddle { body 1; type rotating; origin (0.01 0.02); omega 20; }\n";
     k.endTime = 0.01;
     TempDir rebuilt("coupledSkin0"), kept("coupledSkin");
-    k.schemes = "reorderInterval 5;\nneighbourSkin 0;\n";
-    writeCoupledCase(rebuilt, k);
-    k.schemes = "reorderInterval 5;\nneighbourSkin 0.2;\n";
-    writeCoupledCase(kept, k);
-    const auto r0 = run(rebuilt), r1 = run(kept);
-    INFO(r1.output);
-    REQUIRE(r0.exitCode == 0);
-    REQUIRE(r1.exitCode == 0);
+    const RunResult r1 = runTwoSkins(k, rebuilt, kept);
     for (const char* f : {"0.01/solid", "0.01/liquid", "0.01/wall"}) {
         INFO(f);
         CHECK(kept.read(f) == rebuilt.read(f));
