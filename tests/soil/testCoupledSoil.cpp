@@ -327,11 +327,31 @@ TEST_CASE("water in a moving soil: a paddle turns through saturated soil, and a 
     CHECK(load.at("paddle_power[W]") < 0);
 }
 
-TEST_CASE("water in a moving soil in 3D: a paddle turns about x through saturated soil, and the skin changes the result by round-off only", "[soil][coupled][walls]") {
+TEST_CASE("water in a moving soil: a restart equals an uninterrupted run in a column narrower than twice the lists' radius", "[soil][coupled][walls][restart]") {
+    // 6 dp wide, periodic: rows hold two images of one neighbour (the lists'
+    // radius is 3.3 dp with the default skin). Before their order was fixed and
+    // the soil-liquid link told them apart, the restart differed by round-off.
+    CoupledCase k;
+    k.width = 0.012;
+    k.law = "type DruckerPrager; E 1e6; nu 0.3; phi 30; c 0;";
+    k.mobileSoil = "initialStress geostatic;";
+    k.paddle = "min (0.002 0.018); max (0.01 0.022);";
+    k.wallMotion = "paddle { body 1; type rotating; origin (0.006 0.02); omega 20; }\n";
+    k.endTime = 0.01;
+    k.writeInterval = 0.005;
+    TempDir whole("coupledNarrowWhole"), parts("coupledNarrowParts");
+    checkRestart(whole, parts, k, 0.005, {"0.01/solid", "0.01/liquid", "0.01/wall"});
+}
+
+TEST_CASE("water in a moving soil in 3D: a paddle turns about x through saturated soil, and the skin does not change the result", "[soil][coupled][walls]") {
     // The 3D path of the coupled model (drumMixer3D's): a column periodic in x
     // and y, a paddle across x turning about the x axis inside the soil, both
     // phases renumbered every 5 steps; a list kept over several steps gives the
-    // results of lists built every step.
+    // same bytes as lists built every step. The column is 6 dp wide, less than
+    // twice the lists' radius with the skin (3.6 dp), so rows hold two images
+    // of one neighbour: they must be ordered, and the soil's side of each
+    // liquid-soil pair linked to the same image (the run differed by round-off
+    // from the third step when they were not, and a restart too).
     CoupledCase k;
     k.threeD = true;
     k.waterVelocity = "(0 0 0)";
@@ -347,16 +367,9 @@ TEST_CASE("water in a moving soil in 3D: a paddle turns about x through saturate
     k.endTime = 0.004;
     TempDir rebuilt("coupled3DSkin0"), kept("coupled3DSkin");
     const RunResult r1 = runTwoSkins(k, rebuilt, kept);
-    // Not the same bytes, as in 2D: in 3D with a turning wall the two differ by
-    // round-off (the first difference, 1 ulp in a soil particle's pore force
-    // above the paddle, after 3 steps; the same at d7d1daa). A missing pair
-    // would move a particle by far more than 1e-9 m in 0.004 s.
-    for (const auto& [a, b] : {std::pair{soilAt<3>(kept, "0.004"), soilAt<3>(rebuilt, "0.004")},
-                               std::pair{liquidAt<3>(kept, "0.004"), liquidAt<3>(rebuilt, "0.004")}}) {
-        REQUIRE(a.size() == b.size());
-        Real dx = 0;
-        for (std::size_t i = 0; i < a.size(); ++i) dx = std::max(dx, (a.x[i] - b.x[i]).norm());
-        CHECK(dx < 1e-9);
+    for (const char* f : {"0.004/solid", "0.004/liquid", "0.004/wall"}) {
+        INFO(f);
+        CHECK(kept.read(f) == rebuilt.read(f));
     }
     const auto load = lastLoads(kept, "loads");
     REQUIRE(load.count("paddle_Tx[N.m]"));

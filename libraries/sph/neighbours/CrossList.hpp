@@ -46,7 +46,7 @@ public:
             cells.forCandidates(queries[i], targets, r, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
                 if (r2 < r2max) row[c++] = {j, images_.any() ? images_.code(queries[i] - targets[j] - xij) : PeriodicImages<D>::zero};
             });
-            std::sort(row, row + c, [](const Entry& a, const Entry& b) { return a.j < b.j; });
+            std::sort(row, row + c, byTarget);
         }
     }
 
@@ -74,7 +74,7 @@ public:
             Entry* b = entry_.data() + offset_[i];
             Entry* e = entry_.data() + offset_[i + 1];
             for (Entry* q = b; q != e; ++q) q->j = inv[q->j];
-            std::sort(b, e, [](const Entry& a, const Entry& c) { return a.j < c.j; });
+            std::sort(b, e, byTarget);
         }
     }
 
@@ -83,12 +83,8 @@ public:
     std::size_t entries() const { return entry_.size(); }
     std::size_t rows() const { return offset_.empty() ? 0 : offset_.size() - 1; }
     static constexpr std::size_t none = std::size_t(-1);
-    // The entry of target j in row i, or none.
-    std::size_t find(std::size_t i, std::uint32_t j) const {
-        const auto b = entry_.begin() + offset_[i], e = entry_.begin() + offset_[i + 1];
-        const auto it = std::lower_bound(b, e, j, [](const Entry& a, std::uint32_t t) { return a.j < t; });
-        return it != e && it->j == j ? std::size_t(it - entry_.begin()) : none;
-    }
+    // The periodic image of entry k (PeriodicImages<D>::zero: none).
+    std::uint8_t image(std::size_t k) const { return entry_[k].image; }
     // Calls f(k, j) for every entry k of row i, target j (no geometry).
     template <class F>
     void forEachEntry(std::size_t i, F&& f) const {
@@ -125,6 +121,8 @@ private:
         std::uint32_t j;
         std::uint8_t image;
     };
+    // Rows in target order, two images of one target by their image (PeriodicImages.hpp).
+    static bool byTarget(const Entry& a, const Entry& b) { return a.j < b.j || (a.j == b.j && a.image < b.image); }
     PeriodicImages<D> images_;
     std::vector<std::size_t> offset_;
     std::vector<Entry> entry_;

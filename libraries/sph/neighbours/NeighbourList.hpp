@@ -43,7 +43,8 @@ public:
                 const std::uint32_t jv = j[a];
                 const std::uint8_t iv = im[a];
                 std::uint32_t b = a;
-                for (; b > 0 && j[b - 1] > jv; --b) { j[b] = j[b - 1]; im[b] = im[b - 1]; }
+                // Two images of one neighbour (a list radius past half the period) by their image.
+                for (; b > 0 && (j[b - 1] > jv || (j[b - 1] == jv && im[b - 1] > iv)); --b) { j[b] = j[b - 1]; im[b] = im[b - 1]; }
                 j[b] = jv;
                 im[b] = iv;
             }

@@ -1,7 +1,9 @@
 #pragma once
 // Which periodic image of a neighbour a list entry means, in one byte: -1, 0
 // or +1 periods per axis (the support is shorter than the box on periodic
-// axes in every case the solvers accept), coded base 3.
+// axes in every case the solvers accept), coded base 3. Where a list's radius
+// passes half the period a row can hold two images of one neighbour: the lists
+// order such entries by their image, so that sums do not depend on the build.
 #include "sph/neighbours/CellList.hpp"
 
 #include <cmath>
@@ -33,6 +35,8 @@ public:
         }
         return std::uint8_t(c);
     }
+    // The code of -s: the image that the other particle of the pair sees.
+    static std::uint8_t opposite(std::uint8_t c) { return std::uint8_t(2 * zero - c); }
     Vec<D> shift(std::uint8_t c) const {
         Vec<D> s;
         for (int d = 0; d < D; ++d) { s[d] = Real(int(c % 3) - 1) * period_[d]; c /= 3; }

@@ -43,7 +43,11 @@ struct DragExchange {
     // liqSolid is transposed by a counting sort, which leaves each soil
     // particle's liquid neighbours in index order as solidLiq's rows are, and
     // the two are merged: linear in the entries (a search per entry was 3 % of
-    // the paddle mixer's run, at every build and renumbering).
+    // the paddle mixer's run, at every build and renumbering). A pair is the
+    // same pair only through opposite images: where the lists' radius passes
+    // half a period, a row holds two images of one particle (a search by index
+    // alone linked both to the first, so one image's drag and pore force went
+    // to the soil twice, the other's not at all).
     void link(const CrossList<D>& solidLiq, const CrossList<D>& liqSolid, std::size_t nSolid) {
         soilEntry.resize(solidLiq.entries());
         start_.assign(nSolid + 1, 0);
@@ -54,7 +58,9 @@ struct DragExchange {
         byLiquid_.resize(liqSolid.entries());
         fill_.assign(start_.begin(), start_.end() - 1);
         for (std::size_t i = 0; i < nLiquid; ++i)
-            liqSolid.forEachEntry(i, [&](std::size_t k, std::uint32_t j) { byLiquid_[fill_[j]++] = {std::uint32_t(i), k}; });
+            liqSolid.forEachEntry(i, [&](std::size_t k, std::uint32_t j) {
+                byLiquid_[fill_[j]++] = {std::uint32_t(i), PeriodicImages<D>::opposite(liqSolid.image(k)), k};
+            });
         const long N = static_cast<long>(nSolid);
 #pragma omp parallel for schedule(static)
         for (long j = 0; j < N; ++j) {
@@ -62,7 +68,9 @@ struct DragExchange {
             const std::size_t e = start_[j + 1];
             solidLiq.forEachEntry(std::size_t(j), [&](std::size_t k, std::uint32_t i) {
                 while (b < e && byLiquid_[b].i < i) ++b;
-                soilEntry[k] = b < e && byLiquid_[b].i == i ? byLiquid_[b].k : CrossList<D>::none;
+                soilEntry[k] = CrossList<D>::none;
+                for (std::size_t c = b; c < e && byLiquid_[c].i == i; ++c)
+                    if (byLiquid_[c].image == solidLiq.image(k)) soilEntry[k] = byLiquid_[c].k;
             });
         }
     }
@@ -71,8 +79,9 @@ struct DragExchange {
 
 private:
     struct LiquidEntry {
-        std::uint32_t i;  // the liquid particle
-        std::size_t k;    // its entry in liqSolid
+        std::uint32_t i;      // the liquid particle
+        std::uint8_t image;   // the image of i that soil particle j sees
+        std::size_t k;        // its entry in liqSolid
     };
     std::vector<std::size_t> start_, fill_;  // link(): the transposed rows
     std::vector<LiquidEntry> byLiquid_;
