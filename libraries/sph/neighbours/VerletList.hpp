@@ -7,6 +7,7 @@
 // Each particle's neighbours are kept in index order, so the sums do not depend
 // on when the list was built: the results are the same, bit for bit, for any
 // skin (skin 0 rebuilds every step), and a restart reproduces a run that did not stop.
+#include "sph/core/Reorder.hpp"
 #include "sph/neighbours/NeighbourList.hpp"
 
 #include <algorithm>
@@ -53,14 +54,8 @@ public:
     // Returns false (nothing done: build it) if the list is not of this set.
     bool permute(const std::vector<std::uint32_t>& order) {
         if (order.size() != x0_.size() || wide_.size() != x0_.size() || !wide_.permute(order)) return false;
-        std::vector<Vec<D>> x0(order.size());
-        std::vector<Real> radius0(order.size());
-        for (std::size_t k = 0; k < order.size(); ++k) {
-            x0[k] = x0_[order[k]];
-            radius0[k] = radius0_[order[k]];
-        }
-        x0_.swap(x0);
-        radius0_.swap(radius0);
+        reorder(x0_, order);
+        reorder(radius0_, order);
         return true;
     }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Storage of one phase's particles as a structure of arrays: each field is
 // contiguous so the pair loops stream through memory.
+#include "sph/core/Reorder.hpp"
 #include "sph/core/Types.hpp"
 
 #include <map>
@@ -73,11 +74,7 @@ struct ParticleSet {
 
     // Reorders every field by `order` (new index k holds old order[k]).
     void permute(const std::vector<std::uint32_t>& order) {
-        auto perm = [&order](const std::string&, auto& f) {
-            auto g = f;
-            for (std::size_t k = 0; k < order.size(); ++k) g[k] = f[order[k]];
-            f.swap(g);
-        };
+        auto perm = [&order](const std::string&, auto& f) { reorder(f, order); };
         forEachStoredField(perm, perm, perm);
         drho.resize(size());
         vb.resize(size());

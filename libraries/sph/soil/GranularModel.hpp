@@ -7,6 +7,7 @@
 // n = 1 - rho/rho_s), then the stress divergence gives the acceleration.
 // The parts are SkeletonLoops.hpp (pairs), SoilWallState.hpp (walls),
 // SoilStress.hpp (the stress fields) and the law (ConstitutiveLaw.hpp).
+#include "sph/core/Reorder.hpp"
 #include "sph/solver/Schemes.hpp"
 #include "sph/solver/StepModel.hpp"
 #include "sph/soil/SkeletonLoops.hpp"
@@ -138,11 +139,8 @@ public:
             orderCells_.build(S.x);
             const auto& order = orderCells_.order();
             S.permute(order);
-            if (poreAcc_.size() == order.size()) {  // the pore force follows its particle (the walls read it before it is renewed)
-                std::vector<Vec<D>> moved(order.size());
-                for (std::size_t k = 0; k < order.size(); ++k) moved[k] = poreAcc_[order[k]];
-                poreAcc_.swap(moved);
-            }
+            // The pore force follows its particle (the walls read it before it is renewed).
+            if (poreAcc_.size() == order.size()) sph::reorder(poreAcc_, order);
             renumbered_ = true;
             // The lists follow the new numbering (a renumbering moves no particle).
             if (!rebuild) rebuild = !followNumbering(order);

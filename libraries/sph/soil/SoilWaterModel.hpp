@@ -6,6 +6,7 @@
 // liquid towards the soil's velocity and gives the soil its reaction (CouplingLoops.hpp).
 // The seepage drag is stiff (rate n g/K ~ 1e5 1/s for fine sand), so each
 // half kick solves dv/dt = a - beta v exactly: the step stays the CFL step.
+#include "sph/core/Reorder.hpp"
 #include "sph/liquid/LiquidProperties.hpp"
 #include "sph/soil/CouplingLoops.hpp"
 #include "sph/soil/OutflowBuffer.hpp"
@@ -165,9 +166,7 @@ public:
         if (order.empty() || solidX0_.size() != order.size()) return;  // not built for this set: the size check rebuilds
         solidLiq_.permuteQueries(order);
         liqSolid_.permuteTargets(order);
-        std::vector<Vec<D>> x0(order.size());
-        for (std::size_t k = 0; k < order.size(); ++k) x0[k] = solidX0_[order[k]];
-        solidX0_.swap(x0);
+        sph::reorder(solidX0_, order);
         relink_ = true;
     }
     // A moving soil's share of the last half kick's drag (minus the liquid's, CouplingLoops.hpp).
@@ -368,18 +367,13 @@ private:
             L.permute(order);
             unfollowed = !liqList_.permute(order);
             // New particle k is old order[k]: what is stored per particle follows.
-            auto follow = [&order](auto& v) {
-                auto g = v;
-                for (std::size_t k = 0; k < order.size(); ++k) g[k] = v[order[k]];
-                v.swap(g);
-            };
-            follow(w_.h);
+            sph::reorder(w_.h, order);
             // The soil and wall neighbours move with their liquid particle: no rebuild.
             if (fixedX0_.size() == order.size()) {
                 liqSolid_.permuteQueries(order);
                 liqWall_.permuteQueries(order);
-                follow(fixedX0_);
-                follow(fixedH0_);
+                sph::reorder(fixedX0_, order);
+                sph::reorder(fixedH0_, order);
                 if (mobile_) {
                     solidLiq_.permuteTargets(order);
                     relink_ = true;
