@@ -107,8 +107,7 @@ private:
     void kick(Particles<D>& p, Real tau) {
         typename Timers::Scope t(this->timers_, "coupled kick");
         liquid_.kickLiquid(p, tau);
-        soil_.kickSoil(p.solid, tau);
-        liquid_.dragReaction(p);
+        liquid_.kickSoil(p, tau);  // the soil's, with the reaction of the liquid's drag impulses
     }
 
     SoilWaterModel<D, K> liquid_;

@@ -74,8 +74,18 @@ struct DragExchange {
             });
         }
     }
+    // After each porosity pass: the kept W of each solidLiq entry, in the
+    // soil's order, so that the passes over the soil (the two reactions, the
+    // pore force) read it in sequence. Read through soilEntry, at random,
+    // it was 56 % of the pore force's loop and did not speed up on two threads.
+    void gatherSoilSide() {
+        soilW_.resize(soilEntry.size());
+        const long K = static_cast<long>(soilEntry.size());
+#pragma omp parallel for schedule(static)
+        for (long k = 0; k < K; ++k) soilW_[k] = soilEntry[k] == CrossList<D>::none ? Real(0) : kept.W[soilEntry[k]];
+    }
     // W(r_ij, h_s,i) of entry k of solidLiq (0 beyond i's support).
-    Real soilSideW(std::size_t k) const { return soilEntry[k] == CrossList<D>::none ? Real(0) : kept.W[soilEntry[k]]; }
+    Real soilSideW(std::size_t k) const { return soilW_[k]; }
 
 private:
     struct LiquidEntry {
@@ -85,6 +95,7 @@ private:
     };
     std::vector<std::size_t> start_, fill_;  // link(): the transposed rows
     std::vector<LiquidEntry> byLiquid_;
+    std::vector<Real> soilW_;  // gatherSoilSide()
 };
 
 // Half kick of the liquid, tau, with the drag towards the moving soil (beta: the drag rate per liquid particle).
@@ -124,12 +135,14 @@ void dragKick(ParticleSet<D>& L, const LiquidWork<D>& w, const std::vector<Real>
     }
 }
 
-// The soil's share of the liquid's drag impulses (minus them, by the same weights): v_j += dv_j.
+// The soil's half kick, tau, and its share of the liquid's drag impulses
+// (minus them, by the same weights): v_j += tau a_j + dv_j, in one pass.
 template <int D>
-void dragReaction(ParticleSet<D>& S, const CrossList<D>& solidLiq, const SolidConstants& sc, const DragExchange<D>& ex) {
+void dragReaction(ParticleSet<D>& S, const CrossList<D>& solidLiq, const SolidConstants& sc, const DragExchange<D>& ex, Real tau) {
     const long N = static_cast<long>(S.size());
 #pragma omp parallel for schedule(static)
     for (long j = 0; j < N; ++j) {
+        S.v[j] += tau * S.a[j];
         Vec<D> J = Vec<D>::Zero();
         const Real vg = sc.dragVolume[j];
         solidLiq.forEachEntry(std::size_t(j), [&](std::size_t k, std::uint32_t i) {

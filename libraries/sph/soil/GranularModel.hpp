@@ -189,11 +189,8 @@ public:
         auto& S = p.solid;
         walls(p);
         pairState(S);
-        soil::skeletonAcceleration<D, K>(S, soilState_, pairs_, p.wall.x, wallState_, soilWall_, kernel_, prm_);
-        if (poreAcc_.size() != S.size()) return;
-        const long N = static_cast<long>(S.size());
-#pragma omp parallel for schedule(static)
-        for (long i = 0; i < N; ++i) S.a[i] -= poreAcc_[i];
+        soil::skeletonAcceleration<D, K>(S, soilState_, pairs_, p.wall.x, wallState_, soilWall_, kernel_, prm_,
+                                         poreAcc_.size() == S.size() ? &poreAcc_ : nullptr);
     }
     void finishStep(ParticleSet<D>& S) {
         soil::scatterStress(S, sigma_, state_);

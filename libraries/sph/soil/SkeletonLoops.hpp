@@ -115,11 +115,12 @@ void skeletonRates(const ParticleSet<D>& S, const VerletList<D>& pairs, const st
     }
 }
 
-// Momentum of each soil particle into S.a.
+// Momentum of each soil particle into S.a, less minusAcc[i] where given (a
+// coupled soil's grad p/rho_s: subtracted here, not in a pass of its own).
 template <int D, class K>
 void skeletonAcceleration(ParticleSet<D>& S, const SkeletonPairState<D>& soil, const VerletList<D>& pairs,
                           const std::vector<Vec<D>>& wallX, const SkeletonPairState<D>& wall, const CrossList<D>& soilWall, const K& kernel,
-                          const SkeletonParams<D>& prm) {
+                          const SkeletonParams<D>& prm, const std::vector<Vec<D>>* minusAcc = nullptr) {
     const long N = static_cast<long>(S.size());
     const Mat<D> noStress = Mat<D>::Zero();
 #pragma omp parallel for schedule(static)
@@ -133,7 +134,7 @@ void skeletonAcceleration(ParticleSet<D>& S, const SkeletonPairState<D>& soil, c
             if (wall.m[k] > 0) a += pair(wall.A[k], noStress, false, wall.m[k], wall.rho[k], wall.v[k], xik, r2);
             a += wallContact(prm, xik, r2);
         });
-        S.a[i] = a;
+        S.a[i] = minusAcc ? Vec<D>(a - (*minusAcc)[i]) : a;
     }
 }
 

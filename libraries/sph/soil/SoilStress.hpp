@@ -88,6 +88,15 @@ void scatterStress(ParticleSet<D>& S, const std::vector<Tensor>& sigma, const st
 template <int D>
 Mat<D> artificialStress(const Tensor& sigma, Real rho, Real epsilon) {
     const Mat<D> s = sigma.template topLeftCorner<D, D>();
+    // Most of a soil is in compression. Where every row's diagonal plus its
+    // off-diagonal magnitudes lies clearly below zero (Gershgorin), so does
+    // every principal stress, by far more than the solver's round-off: no
+    // eigen-solve (it was 1.6 % of a coupled step).
+    const Real big = s.cwiseAbs().maxCoeff();
+    bool compressive = big > 0;
+    for (int a = 0; a < D && compressive; ++a)
+        compressive = s(a, a) + (s.row(a).cwiseAbs().sum() - std::abs(s(a, a))) < -Real(1e-10) * big;
+    if (compressive) return Mat<D>::Zero();
     Eigen::SelfAdjointEigenSolver<Mat<D>> es;
     es.computeDirect(s);
     const auto& ev = es.eigenvalues();

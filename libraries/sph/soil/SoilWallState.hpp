@@ -30,7 +30,7 @@ void soilWallState(const ParticleSet<D>& W, const std::vector<Real>& wallVolume,
     out.resize(W.size());
     const bool smooth = slip == SoilWallSlip::freeSlip;
     const long N = static_cast<long>(W.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, 64)  // chunks: the walls that touch soil are in one part of the list
     for (long k = 0; k < N; ++k) {
         Real sumW = 0, sumRho = 0, sumPore = 0;
         Tensor sumS = Tensor::Zero();

@@ -169,10 +169,11 @@ public:
         sph::reorder(solidX0_, order);
         relink_ = true;
     }
-    // A moving soil's share of the last half kick's drag (minus the liquid's, CouplingLoops.hpp).
-    void dragReaction(Particles<D>& p) {
+    // A moving soil's half kick, tau, with its share of the liquid's drag in
+    // that kick (minus the liquid's, CouplingLoops.hpp): after kickLiquid.
+    void kickSoil(Particles<D>& p, Real tau) {
         typename Timers::Scope t(this->timers_, "integration");
-        soil::dragReaction<D>(p.solid, solidLiq_, sc_, exchange_);
+        soil::dragReaction<D>(p.solid, solidLiq_, sc_, exchange_, tau);
     }
     // grad p/rho_s at each soil particle, from the liquid's pressure force now.
     // soilShare: the soil's own sum_k V_k W at each soil particle (GranularModel::soilShares).
@@ -210,27 +211,39 @@ private:
         soil::solidConstants(p.solid, sp_.conductivity.get(), g_.norm(), sc_, conductivity_);
     }
 
-    // Fixed walls in fixed soil: their porosity is computed once.
+    // The walls' porosity: once for a fixed soil, every step for a moving one.
+    // The walls' cells and their own cover change only when they move, and are
+    // kept otherwise (rebuilt each step, the serial cell build and the cover
+    // were half of this pass in a moving soil).
     void setupWalls(Particles<D>& p) {
         const auto& W = p.wall;
-        wallCells_.build(W.x);
+        const bool wallsChanged = movingWalls_ || !wallsSetUp_ || wallCover_.size() != W.size();
+        if (wallsChanged) {
+            wallCells_.build(W.x);
+            wallCover_.assign(W.size(), 0);
+            wallsSetUp_ = true;
+        }
         wallVolume_.resize(W.size());
         wallNEff_.assign(W.size(), 1);
         const long NW = static_cast<long>(W.size());
-#pragma omp parallel for schedule(static)  // a moving soil calls this every step
+#pragma omp parallel for schedule(static, 64)  // chunks: the walls near soil are in one part of the list
         for (long k = 0; k < NW; ++k) {
             wallVolume_[k] = W.m[k] / lp_.rho0;
             if (!sp_.porosityCorrection) continue;
-            Real phi = 0, cover = 0, bulk = 0;
+            Real phi = 0, bulk = 0;
             solidCells_.forNeighbours(W.x[k], p.solid.x, K::supportFactor * h0_, [&](std::uint32_t j, const Vec<D>&, Real r2) {
                 const Real Wk = K::W(std::sqrt(r2), h0_);
                 phi += sc_.trueVolume[j] * Wk;
                 bulk += sc_.bulkVolume[j] * Wk;
             });
-            wallCells_.forNeighbours(W.x[k], W.x, K::supportFactor * h0_, [&](std::uint32_t j, const Vec<D>&, Real r2) {
-                cover += W.m[j] / lp_.rho0 * K::W(std::sqrt(r2), h0_);
-            });
-            wallNEff_[k] = std::clamp(1 - phi / std::max({Real(0.25), 1 - cover, bulk}), sp_.minPorosity, Real(1));
+            if (wallsChanged) {
+                Real cover = 0;
+                wallCells_.forNeighbours(W.x[k], W.x, K::supportFactor * h0_, [&](std::uint32_t j, const Vec<D>&, Real r2) {
+                    cover += W.m[j] / lp_.rho0 * K::W(std::sqrt(r2), h0_);
+                });
+                wallCover_[k] = cover;
+            }
+            wallNEff_[k] = std::clamp(1 - phi / std::max({Real(0.25), 1 - wallCover_[k], bulk}), sp_.minPorosity, Real(1));
         }
     }
 
@@ -317,13 +330,15 @@ private:
         if (mobile_) soilNeighbours(p);
     }
 
-    // A moving soil: each liquid particle's soil width h_s, which the drag
-    // exchange and the pore pressure on the soil read (the list is updateFixedNeighbours').
+    // A moving soil: each liquid particle's soil width h_s and the soil side's
+    // weights, which the drag exchange and the pore pressure on the soil read
+    // (the list is updateFixedNeighbours').
     void soilNeighbours(const Particles<D>& p) {
         exchange_.resize(p.liquid.size());
         const long N = static_cast<long>(p.liquid.size());
 #pragma omp parallel for schedule(static)
         for (long i = 0; i < N; ++i) exchange_.hs[i] = soilWidth(std::size_t(i));
+        exchange_.gatherSoilSide();
     }
 
     // The outflow buffer (OutflowBuffer.hpp): its liquid is moved by the flow at its mirror points.
@@ -555,6 +570,8 @@ private:
     Real maxCo_ = 0.25;
     Real hMax_ = 0;
     CellList<D> liqCells_, wallCells_, solidCells_;
+    std::vector<Real> wallCover_;      // sum_j V_j W of the walls around each wall particle (setupWalls)
+    bool wallsSetUp_ = false;          // wallCells_ and wallCover_ hold the walls' positions
     CrossList<D> liqSolid_, liqWall_;  // fixed neighbours of the liquid (updateFixedNeighbours)
     CrossList<D> solidLiq_;            // a moving soil's liquid neighbours
     soil::DragExchange<D> exchange_;   // a moving soil's drag impulses
