@@ -89,7 +89,7 @@ public:
         }
         {
             typename Timers::Scope t(this->timers_, "soil");
-            liquid_.poreAcceleration(p, soil_.soilShares(p.solid), soil_.poreAcceleration());
+            liquid_.poreAcceleration(p, soil_.stepShares(), soil_.poreAcceleration());
             soil_.forces(p);
         }
         kick(p, half);

@@ -162,7 +162,10 @@ public:
         eps_.resize(S.size());
         spin_.resize(S.size());
         S.drho.resize(S.size());
-        soil::skeletonRates<D, K>(S, pairs_, p.wall.x, wallState_, wallVolume_, soilWall_, kernel_, eps_, spin_, S.drho);
+        const bool poreWater = rhoW_ > 0;  // a coupled soil: its shares for the pore force
+        if (poreWater) share_.resize(S.size());
+        soil::skeletonRates<D, K>(S, pairs_, p.wall.x, wallState_, wallVolume_, soilWall_, kernel_, eps_, spin_, S.drho,
+                                  poreWater ? &share_ : nullptr);
         const long N = static_cast<long>(S.size());
         auto& n = S.field("porosity");
         const auto& rs = S.field("soilDensity");
@@ -204,6 +207,7 @@ public:
 
     // sum_k V_k W_jk over the soil around each soil particle j, itself
     // included: the soil's share of the support, which the pore force reads.
+    // A step takes it from advanceStress (stepShares); this pass is for the start.
     const std::vector<Real>& soilShares(const ParticleSet<D>& S) {
         share_.resize(S.size());
         const long N = static_cast<long>(S.size());
@@ -216,6 +220,8 @@ public:
         }
         return share_;
     }
+    // The shares of this step's advanceStress (with pore water), at the densities it started from.
+    const std::vector<Real>& stepShares() const { return share_; }
     // Pore water (a coupled model): grad p/rho_s per soil particle, which forces() subtracts.
     std::vector<Vec<D>>& poreAcceleration() { return poreAcc_; }
     // The liquid's positions and rest density (before initialise): a geostatic start
@@ -295,7 +301,7 @@ private:
     std::vector<SoilPointState> state_;
     soil::SkeletonPairState<D> soilState_, wallState_;
     std::vector<Vec<D>> poreAcc_;  // grad p/rho_s (empty: dry)
-    std::vector<Real> share_;      // soilShares()
+    std::vector<Real> share_;      // soilShares(), stepShares()
     bool renumbered_ = false;      // by this step's drift (renumbering())
     static constexpr const char* poreField[3] = {"poreGradientX", "poreGradientY", "poreGradientZ"};  // grad p/rho_s [m/s^2]
     std::vector<Vec<D>> waterX_;   // for the geostatic start only

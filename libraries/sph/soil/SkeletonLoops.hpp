@@ -84,23 +84,30 @@ struct SkeletonPair {
     }
 };
 
-// Velocity gradient (as 3x3: plane strain in 2D) and continuity rate of each soil particle.
+// Velocity gradient (as 3x3: plane strain in 2D) and continuity rate of each
+// soil particle; with `share`, also the soil's share of each support,
+// sum_j V_j W_ij with i itself, at the densities of the pass (a coupled soil's
+// pore force reads it: a pass of its own over the pairs was 3 % of its step).
 template <int D, class K>
 void skeletonRates(const ParticleSet<D>& S, const VerletList<D>& pairs, const std::vector<Vec<D>>& wallX, const SkeletonPairState<D>& wall,
                    const std::vector<Real>& wallVolume, const CrossList<D>& soilWall, const K& kernel,
-                   std::vector<Tensor>& eps, std::vector<Tensor>& spin, std::vector<Real>& drho) {
+                   std::vector<Tensor>& eps, std::vector<Tensor>& spin, std::vector<Real>& drho, std::vector<Real>* share = nullptr) {
     const long N = static_cast<long>(S.size());
+    const Real W0 = kernel.W(0);
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < N; ++i) {
         Mat<D> L = Mat<D>::Zero();
-        Real dr = 0;
+        Real dr = 0, sh = S.m[i] / S.rho[i] * W0;
         const Vec<D> vi = S.v[i];
         pairs.forEach(std::size_t(i), S.x, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
-            const Vec<D> gradW = kernel.F(std::sqrt(r2)) * xij;
+            const Real r = std::sqrt(r2);
+            const Vec<D> gradW = kernel.F(r) * xij;
             const Vec<D> vji = S.v[j] - vi;
             L.noalias() += (S.m[j] / S.rho[j]) * vji * gradW.transpose();
             dr -= S.m[j] * vji.dot(gradW);
+            if (share) sh += S.m[j] / S.rho[j] * kernel.W(r);
         });
+        if (share) (*share)[i] = sh;
         soilWall.forEach(std::size_t(i), S.x, wallX, [&](std::uint32_t k, const Vec<D>& xik, Real r2) {
             const Vec<D> gradW = kernel.F(std::sqrt(r2)) * xik;
             const Vec<D> vki = wall.v[k] - vi;
