@@ -24,8 +24,8 @@
 
 namespace sph::soil {
 
-// Per liquid particle: the drag impulse of the last half kick, the sum of its
-// weights, its soil width h_s; the weights the porosity pass kept (SoilLoops.hpp),
+// Per liquid particle: the drag impulse of the last half kick, the inverse of
+// the sum of its weights, its soil width h_s; the weights the porosity pass kept (SoilLoops.hpp),
 // and for each entry of the soil's liquid list (solidLiq) its entry in the
 // liquid's soil list (liqSolid), whose W it reads: each kernel value of the
 // coupling is evaluated once per step, not five times (two half kicks, two
@@ -33,11 +33,13 @@ namespace sph::soil {
 template <int D>
 struct DragExchange {
     std::vector<Vec<D>> J;
-    std::vector<Real> weight;
+    std::vector<Real> invWeight;  // 1 / the sum of its weights (0: no drag impulse)
     std::vector<Real> hs;
     SoilPairWeights kept;
     std::vector<std::size_t> soilEntry;
-    void resize(std::size_t n) { J.resize(n); weight.resize(n); hs.resize(n); }
+    std::vector<Real> poreV;      // porePressureAcceleration: V_i and (m_i / n_i) a_p,i per liquid particle
+    std::vector<Vec<D>> poreG;
+    void resize(std::size_t n) { J.resize(n); invWeight.resize(n); hs.resize(n); }
     // After the lists are built or renumbered: entry k of solidLiq row j is
     // entry soilEntry[k] of liqSolid (CrossList::none: not listed there).
     // liqSolid is transposed by a counting sort, which leaves each soil
@@ -108,7 +110,7 @@ void dragKick(ParticleSet<D>& L, const LiquidWork<D>& w, const std::vector<Real>
 #pragma omp parallel for schedule(static, 64)  // chunks: the soil pairs are in one part of the liquid (porosityAndDrag)
     for (long i = 0; i < N; ++i) {
         ex.J[i].setZero();
-        ex.weight[i] = 0;
+        ex.invWeight[i] = 0;
         if (skip(i)) continue;
         const Real ws = ex.kept.drag[i], ms = ex.kept.mass[i];
         if (!(ws > 0) || !(beta[i] > 0) || !(ms > 0)) {
@@ -116,8 +118,9 @@ void dragKick(ParticleSet<D>& L, const LiquidWork<D>& w, const std::vector<Real>
             continue;
         }
         Vec<D> vS = Vec<D>::Zero(), aS = Vec<D>::Zero();
+        // No branch on W = 0 (entries beyond i's support add nothing): where the
+        // widths h_s vary (a mixer's loosened bed) it was mispredicted.
         liqSolid.forEachEntry(std::size_t(i), [&](std::size_t k, std::uint32_t j) {
-            if (Wk[k] == 0) return;
             const Real wij = sc.dragVolume[j] * Wk[k];
             vS += wij * S.v[j];
             aS += wij * S.a[j];
@@ -131,7 +134,7 @@ void dragKick(ParticleSet<D>& L, const LiquidWork<D>& w, const std::vector<Real>
         const Vec<D> delta = (e * u + f * da - u - tau * da) / (1 + mu);
         L.v[i] += tau * L.a[i] + delta;
         ex.J[i] = L.m[i] * delta;
-        ex.weight[i] = ws;
+        ex.invWeight[i] = 1 / ws;
     }
 }
 
@@ -145,10 +148,11 @@ void dragReaction(ParticleSet<D>& S, const CrossList<D>& solidLiq, const SolidCo
         S.v[j] += tau * S.a[j];
         Vec<D> J = Vec<D>::Zero();
         const Real vg = sc.dragVolume[j];
+        // Branch-free: W = 0 or no impulse (invWeight 0, J 0) adds nothing. The
+        // test per entry, mispredicted where h_s varies, made this pass 2.5x
+        // slower per entry in the paddle mixer than in a uniform layer.
         solidLiq.forEachEntry(std::size_t(j), [&](std::size_t k, std::uint32_t i) {
-            const Real W = ex.soilSideW(k);
-            if (!(ex.weight[i] > 0) || W == 0) return;
-            J += (vg * W / ex.weight[i]) * ex.J[i];
+            J += (vg * ex.soilSideW(k) * ex.invWeight[i]) * ex.J[i];
         });
         S.v[j] -= J / S.m[j];
     }
@@ -173,9 +177,19 @@ void dragReaction(ParticleSet<D>& S, const CrossList<D>& solidLiq, const SolidCo
 template <int D>
 void porePressureAcceleration(const ParticleSet<D>& S, const ParticleSet<D>& L, const LiquidWork<D>& w,
                               const std::vector<Vec<D>>& pressureAcc, const CrossList<D>& solidLiq,
-                              const std::vector<Real>& soilShare, const DragExchange<D>& ex, std::vector<Vec<D>>& acc) {
+                              const std::vector<Real>& soilShare, DragExchange<D>& ex, std::vector<Vec<D>>& acc) {
     acc.resize(S.size());
     const auto& rs = S.extra.at("soilDensity");
+    // Per liquid particle first (V_i rho_i a_p,i / n_i = (m_i / n_i) a_p,i):
+    // two divisions per entry, and a branch on W = 0, were most of the pass.
+    const long NL = static_cast<long>(L.size());
+    ex.poreV.resize(L.size());
+    ex.poreG.resize(L.size());
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < NL; ++i) {
+        ex.poreV[i] = L.m[i] / L.rho[i];
+        ex.poreG[i] = (L.m[i] / w.nEff[i]) * pressureAcc[i];
+    }
     const long N = static_cast<long>(S.size());
 #pragma omp parallel for schedule(static)
     for (long j = 0; j < N; ++j) {
@@ -183,10 +197,8 @@ void porePressureAcceleration(const ParticleSet<D>& S, const ParticleSet<D>& L, 
         Vec<D> f = Vec<D>::Zero();
         solidLiq.forEachEntry(std::size_t(j), [&](std::size_t k, std::uint32_t i) {
             const Real W = ex.soilSideW(k);
-            if (W == 0) return;
-            const Real wt = L.m[i] / L.rho[i] * W;
-            SL += wt;
-            f += (wt * L.rho[i] / w.nEff[i]) * pressureAcc[i];
+            SL += W * ex.poreV[i];
+            f += W * ex.poreG[i];
         });
         const Real norm = std::max(SL, soilShare[j]);
         acc[j] = norm > 0 ? Vec<D>(-f / (norm * rs[j])) : Vec<D>::Zero();
