@@ -84,7 +84,12 @@ struct DragExchange {
         soilW_.resize(soilEntry.size());
         const long K = static_cast<long>(soilEntry.size());
 #pragma omp parallel for schedule(static)
-        for (long k = 0; k < K; ++k) soilW_[k] = soilEntry[k] == CrossList<D>::none ? Real(0) : kept.W[soilEntry[k]];
+        for (long k = 0; k < K; ++k) {
+            // A select, not a branch: entries outside i's own list are common where h_s varies.
+            const std::size_t e = soilEntry[k], listed = e != CrossList<D>::none;
+            const Real W = kept.W[listed ? e : 0];
+            soilW_[k] = listed ? W : Real(0);
+        }
     }
     // W(r_ij, h_s,i) of entry k of solidLiq (0 beyond i's support).
     Real soilSideW(std::size_t k) const { return soilW_[k]; }

@@ -73,13 +73,12 @@ struct SkeletonPair {
         // R_i + R_j = 0 for a pair in compression: no pow (it was 10 % of a coupled step).
         if (prm.artificialStress && (tensileI || tensileJ)) T += std::pow(kernel.W(r) / prm.Wdp, prm.stressExponent) * (Ri + Rj);
         Vec<D> acc = mj * F * (T * xij);
-        const Vec<D> vij = vi - vj;
-        const Real vx = vij.dot(xij);
-        if (vx < 0) {
-            const Real mu = prm.h * vx / (r2 + Real(0.01) * prm.h * prm.h);
-            const Real Pi = (-prm.alpha * prm.c * mu + prm.beta * mu * mu) / (Real(0.5) * (rhoi + rhoj));
-            acc -= (mj * Pi * F) * xij;
-        }
+        // Approaching pairs only (vx < 0), without a branch: in a flowing soil
+        // the sign is a coin toss for the branch predictor.
+        const Real vx = std::min((vi - vj).dot(xij), Real(0));
+        const Real mu = prm.h * vx / (r2 + Real(0.01) * prm.h * prm.h);
+        const Real Pi = (-prm.alpha * prm.c * mu + prm.beta * mu * mu) / (Real(0.5) * (rhoi + rhoj));
+        acc -= (mj * Pi * F) * xij;
         return acc;
     }
 };

@@ -315,9 +315,9 @@ struct SoilMomentumPair {
         const Real eta2 = Real(0.01) * hij * hij;
         const Vec<D> vij = vi - vj;
         if constexpr (laminar) visc += (mj * twoMu / (rhoi * rhoj) * r2 * F / (r2 + eta2)) * vij;
-        if constexpr (artificial) {
-            const Real vx = vij.dot(xij);
-            if (vx < 0) visc += (mj * prm.alpha * hij * prm.c0 * vx / (r2 + eta2) / (Real(0.5) * (rhoi + rhoj)) * F) * xij;
+        if constexpr (artificial) {  // approaching pairs only, as a select: in a stirred flow the sign defeats the branch predictor
+            const Real vx = std::min(vij.dot(xij), Real(0));
+            visc += (mj * prm.alpha * hij * prm.c0 * vx / (r2 + eta2) / (Real(0.5) * (rhoi + rhoj)) * F) * xij;
         }
     }
 };

@@ -236,6 +236,9 @@ private:
                 phi += sc_.trueVolume[j] * Wk;
                 bulk += sc_.bulkVolume[j] * Wk;
             });
+            // No soil near: n_w = 1 whatever the walls' cover (moving walls:
+            // most of a paddle is out of the bed, and its cover is not needed).
+            if (!(phi > 0)) continue;
             if (wallsChanged) {
                 Real cover = 0;
                 wallCells_.forNeighbours(W.x[k], W.x, K::supportFactor * h0_, [&](std::uint32_t j, const Vec<D>&, Real r2) {
