@@ -26,6 +26,7 @@ constexpr Real g0 = 9.81, rhoW = 1000, rhoS = 2650;
 struct CoupledCase {
     Real dp = 0.002, width = 0.02;
     Real soilHeight = 0.04, waterHeight = 0.06;  // the water's top; soilHeight 0 for none
+    Real soilWidth = 0;                           // the soil's width from x = 0 (0: the whole width; 2D)
     Real n = 0.4, K = 1e-3;
     bool periodicY = false;                       // a uniform mixture, no walls
     std::string waterVelocity = "(0 0)";
@@ -55,7 +56,14 @@ void writeCoupledCase(const TempDir& c, const CoupledCase& k) {
     fill << header("fillDict") << "dimension " << (k.threeD ? 3 : 2) << ";\ndp " << k.dp << ";\nregions\n{\n";
     if (!k.periodicY)
         fill << "    floor { shape box; min " << at(0, -4 * k.dp) << "; max " << at(k.width, 0) << "; phase wall; mode fill; fields { body 0; } }\n";
-    fill << "    soil { shape box; min " << at(0, 0) << "; max " << at(k.width, k.soilHeight) << "; phase solid; mode fill; porosity " << k.n
+    std::string soilMax = at(k.width, k.soilHeight);
+    if (k.soilWidth > 0) {
+        std::ostringstream o;
+        o.precision(17);
+        o << "(" << k.soilWidth << " " << k.soilHeight << ")";
+        soilMax = o.str();
+    }
+    fill << "    soil { shape box; min " << at(0, 0) << "; max " << soilMax << "; phase solid; mode fill; porosity " << k.n
          << "; soilDensity " << rhoS << "; hydraulicConductivity " << k.K << "; }\n"
          << "    water { shape box; min " << at(0, 0) << "; max " << at(k.width, k.waterHeight) << "; phase liquid; mode fill; velocity "
          << k.waterVelocity << (k.periodicY ? "" : "; hydrostatic yes") << "; }\n";
@@ -341,6 +349,33 @@ TEST_CASE("water in a moving soil: a restart equals an uninterrupted run in a co
     k.writeInterval = 0.005;
     TempDir whole("coupledNarrowWhole"), parts("coupledNarrowParts");
     checkRestart(whole, parts, k, 0.005, {"0.01/solid", "0.01/liquid", "0.01/wall"});
+}
+
+TEST_CASE("water in a moving soil: a restart equals an uninterrupted run while the soil spreads over walls it did not touch", "[soil][coupled][walls][restart]") {
+    // A saturated column 16 mm wide slumps under water along a fixed floor 40
+    // mm wide. The walls' porosity is taken each step from the soil near them,
+    // with the walls' own cover kept while they stand: a cover kept only for
+    // the walls that had soil near at the first step left the floor ahead of
+    // the slump with none, which a restart (that takes every wall afresh) did not.
+    CoupledCase k;
+    k.width = 0.04;
+    k.soilWidth = 0.016;
+    k.soilHeight = 0.03;
+    k.waterHeight = 0.04;
+    k.law = "type DruckerPrager; E 1e6; nu 0.3; phi 20; c 0;";
+    k.mobileSoil = "initialStress geostatic;";
+    k.endTime = 0.12;
+    k.writeInterval = 0.04;
+    TempDir whole("coupledSlumpWhole"), parts("coupledSlumpParts");
+    checkRestart(whole, parts, k, 0.08, {"0.12/solid", "0.12/liquid", "0.12/wall"});
+    // By the restart the toe has moved out by more than the floor's spacing:
+    // floor particles that had no soil within their support now have.
+    auto farthest = [](const ParticleSet<2>& S) {
+        Real d = 0;  // from the column's middle, x = 8 mm, across the periodic width
+        for (const auto& x : S.x) d = std::max(d, std::abs(std::remainder(x[0] - 0.008, 0.04)));
+        return d;
+    };
+    CHECK(farthest(soilAt(parts, "0.08")) > 0.008 - k.dp / 2 + k.dp);
 }
 
 TEST_CASE("water in a moving soil in 3D: a paddle turns about x through saturated soil, and the skin does not change the result", "[soil][coupled][walls]") {

@@ -81,12 +81,14 @@ struct DragExchange {
     // pore force) read it in sequence. Read through soilEntry, at random,
     // it was 56 % of the pore force's loop and did not speed up on two threads.
     void gatherSoilSide() {
-        soilW_.resize(soilEntry.size());
+        soilW_.assign(soilEntry.size(), 0);
+        if (kept.W.empty()) return;  // no liquid particle lists soil: nothing to read
         const long K = static_cast<long>(soilEntry.size());
 #pragma omp parallel for schedule(static)
         for (long k = 0; k < K; ++k) {
             // A select, not a branch: entries outside i's own list are common where h_s varies.
-            const std::size_t e = soilEntry[k], listed = e != CrossList<D>::none;
+            const std::size_t e = soilEntry[k];
+            const bool listed = e != CrossList<D>::none;
             const Real W = kept.W[listed ? e : 0];
             soilW_[k] = listed ? W : Real(0);
         }

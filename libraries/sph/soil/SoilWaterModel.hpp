@@ -176,7 +176,7 @@ public:
         soil::dragReaction<D>(p.solid, solidLiq_, sc_, exchange_, tau);
     }
     // grad p/rho_s at each soil particle, from the liquid's pressure force now.
-    // soilShare: the soil's own sum_k V_k W at each soil particle (GranularModel::soilShares).
+    // soilShare: the soil's own sum_k V_k W at each soil particle (GranularModel::stepShares, soilShares at the start).
     void poreAcceleration(const Particles<D>& p, const std::vector<Real>& soilShare, std::vector<Vec<D>>& acc) {
         typename Timers::Scope t(this->timers_, "forces");
         soil::porePressureAcceleration<D>(p.solid, p.liquid, w_, pressureAcc_, solidLiq_, soilShare, exchange_, acc);
@@ -236,9 +236,10 @@ private:
                 phi += sc_.trueVolume[j] * Wk;
                 bulk += sc_.bulkVolume[j] * Wk;
             });
-            // No soil near: n_w = 1 whatever the walls' cover (moving walls:
-            // most of a paddle is out of the bed, and its cover is not needed).
-            if (!(phi > 0)) continue;
+            // Moving walls, no soil near: n_w = 1 whatever the wall's cover, which
+            // the next step takes again (most of a paddle is out of the bed).
+            // Walls that stand keep the cover of every particle: soil may come later.
+            if (movingWalls_ && !(phi > 0)) continue;
             if (wallsChanged) {
                 Real cover = 0;
                 wallCells_.forNeighbours(W.x[k], W.x, K::supportFactor * h0_, [&](std::uint32_t j, const Vec<D>&, Real r2) {
