@@ -26,7 +26,7 @@ constexpr Real g0 = 9.81, rhoW = 1000, rhoS = 2650;
 struct CoupledCase {
     Real dp = 0.002, width = 0.02;
     Real soilHeight = 0.04, waterHeight = 0.06;  // the water's top; soilHeight 0 for none
-    Real soilWidth = 0;                           // the soil's width from x = 0 (0: the whole width; 2D)
+    Real soilWidth = 0;                           // the soil's width from x = 0 (and y = 0 in 3D; 0: the whole width)
     Real n = 0.4, K = 1e-3;
     bool periodicY = false;                       // a uniform mixture, no walls
     std::string waterVelocity = "(0 0)";
@@ -56,14 +56,8 @@ void writeCoupledCase(const TempDir& c, const CoupledCase& k) {
     fill << header("fillDict") << "dimension " << (k.threeD ? 3 : 2) << ";\ndp " << k.dp << ";\nregions\n{\n";
     if (!k.periodicY)
         fill << "    floor { shape box; min " << at(0, -4 * k.dp) << "; max " << at(k.width, 0) << "; phase wall; mode fill; fields { body 0; } }\n";
-    std::string soilMax = at(k.width, k.soilHeight);
-    if (k.soilWidth > 0) {
-        std::ostringstream o;
-        o.precision(17);
-        o << "(" << k.soilWidth << " " << k.soilHeight << ")";
-        soilMax = o.str();
-    }
-    fill << "    soil { shape box; min " << at(0, 0) << "; max " << soilMax << "; phase solid; mode fill; porosity " << k.n
+    fill << "    soil { shape box; min " << at(0, 0) << "; max " << at(k.soilWidth > 0 ? k.soilWidth : k.width, k.soilHeight)
+         << "; phase solid; mode fill; porosity " << k.n
          << "; soilDensity " << rhoS << "; hydraulicConductivity " << k.K << "; }\n"
          << "    water { shape box; min " << at(0, 0) << "; max " << at(k.width, k.waterHeight) << "; phase liquid; mode fill; velocity "
          << k.waterVelocity << (k.periodicY ? "" : "; hydrostatic yes") << "; }\n";
