@@ -289,6 +289,56 @@ TEST_CASE("fill: rotated boxes (a blade at any angle)", "[geometry]") {
                       Contains("turns about z"));
 }
 
+TEST_CASE("fill: polygons (a slope or an embankment in 2D)", "[geometry]") {
+    // A rectangle given as a polygon takes exactly the box's points, either way round.
+    const auto plain = fill<2>("dimension 2; dp 0.05; regions { b { shape box; min (0.2 0.4); max (0.8 0.6); phase solid; mode fill; porosity 0.4; soilDensity 2650; } }");
+    for (const char* v : {"((0.2 0.4) (0.8 0.4) (0.8 0.6) (0.2 0.6))", "((0.2 0.6) (0.8 0.6) (0.8 0.4) (0.2 0.4))"}) {
+        const auto p = fill<2>(std::string("dimension 2; dp 0.05; regions { b { shape polygon; vertices ") + v +
+                               "; phase solid; mode fill; porosity 0.4; soilDensity 2650; } }");
+        CHECK(p.particles.solid.x == plain.particles.solid.x);
+    }
+    // A bank with a 1:2 slope and one at 45 degrees whose face runs through
+    // lattice points: exactly the points below the face. A face whose outward
+    // normal points up or along +x leaves its own points out, as a box's max faces do.
+    struct Bank { Real run; } banks[] = {{0.4}, {0.2}};
+    for (const auto& b : banks) {
+        std::ostringstream v;
+        v << "((0 0) (" << 0.3 + b.run << " 0) (0.3 0.2) (0 0.2))";
+        const auto p = fill<2>("dimension 2; dp 0.05; regions { b { shape polygon; vertices " + v.str() +
+                               "; phase solid; mode fill; porosity 0.4; soilDensity 2650; } }");
+        std::size_t expected = 0;
+        for (int i = 0; i < 40; ++i)
+            for (int j = 0; j < 40; ++j) {
+                const Real x = (i + 0.5) * 0.05, y = (j + 0.5) * 0.05;
+                const Real face = 0.2 * (0.3 + b.run - x) / b.run;  // the slope's height at x
+                if (y < 0.2 - 1e-9 && x < 0.3 + b.run && (x <= 0.3 || y < face - 1e-9)) ++expected;
+            }
+        INFO("run " << b.run);
+        CHECK(p.particles.solid.size() == expected);
+        CHECK(double(expected) == Approx((0.3 + b.run / 2) * 0.2 / 0.0025).epsilon(0.1));
+    }
+    // Wall layers: the band outside the edges, 2 dp thick.
+    const auto band = fill<2>("dimension 2; dp 0.05; wallLayers 2; regions { b { shape polygon; vertices ((0 0) (1 0) (0 1)); phase wall; mode wallLayers; } }");
+    REQUIRE(band.particles.wall.size() > 0);
+    for (const auto& x : band.particles.wall.x) {
+        CHECK((x[0] < 0 || x[1] < 0 || x[0] + x[1] > 1 - 1e-9));
+        CHECK(x[0] > -0.1);
+        CHECK(x[1] > -0.1);
+        CHECK((x[0] + x[1] - 1) / std::sqrt(2.0) < 0.1);
+    }
+    const std::string solid = "; phase solid; mode fill; porosity 0.4; soilDensity 2650; } }";
+    CHECK_THROWS_WITH(fill<2>("dimension 2; dp 0.05; regions { b { shape polygon; vertices ((0 0) (1 0))" + solid),
+                      Contains("at least 3 vertices"));
+    CHECK_THROWS_WITH(fill<2>("dimension 2; dp 0.05; regions { b { shape polygon; vertices ((0 0) (1 1) (1 0) (0 1))" + solid),
+                      Contains("edges 1 and 3 cross"));
+    CHECK_THROWS_WITH(fill<2>("dimension 2; dp 0.05; regions { b { shape polygon; vertices ((0 0) (1 0) (2 0))" + solid),
+                      Contains("encloses no area"));
+    CHECK_THROWS_WITH(fill<2>("dimension 2; dp 0.05; regions { b { shape polygon; vertices ((0 0) (1 0 0) (0 1))" + solid),
+                      Contains("vertex 2 has 3 components"));
+    CHECK_THROWS_WITH(fill<3>("dimension 3; dp 0.05; regions { b { shape polygon; vertices ((0 0) (1 0) (0 1))" + solid),
+                      Contains("polygon is a 2D shape"));
+}
+
 TEST_CASE("fill: STL bodies (3D) via VTK", "[geometry]") {
     TempDir t;
     t.write("constant/geometry/cube.stl", cubeStl(0, 1));

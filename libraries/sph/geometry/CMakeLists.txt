@@ -6,6 +6,7 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOGeometry Filte
 add_library(sphGeometry SHARED
   BoxShape.cpp
   RotatedBoxShape.cpp
+  PolygonShape.cpp
   CylinderShape.cpp
   StlShape.cpp
   ShapeFactory.cpp
