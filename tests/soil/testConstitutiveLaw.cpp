@@ -37,6 +37,18 @@ Tensor drive(const ConstitutiveLaw& l, Tensor sigma, const Tensor& eps, int step
 
 Tensor isotropic(Real p) { return p * Tensor::Identity(); }
 
+// The plane-strain match for the flow rule (DruckerPrager.cpp): the cone's
+// alpha_phi and k_c for phi, c and the potential's alpha_psi.
+struct Cone {
+    Real aPhi, kc, aPsi;
+};
+Cone planeStrainCone(Real phiDeg, Real c, Real psiDeg) {
+    const Real tp = std::tan(psiDeg * M_PI / 180), aPsi = tp / std::sqrt(9 + 12 * tp * tp);
+    const Real s = std::sin(phiDeg * M_PI / 180), root = std::sqrt(1 - 3 * aPsi * aPsi);
+    const Real aPhi = s / (3 * (root + aPsi * s));
+    return {aPhi, c * std::cos(phiDeg * M_PI / 180) * (1 - 3 * aPhi * aPsi) / root, aPsi};
+}
+
 }  // namespace
 
 TEST_CASE("constitutive laws: oedometric compression gives K0 = nu/(1 - nu) while elastic", "[soil][constitutive]") {
@@ -64,8 +76,7 @@ TEST_CASE("Drucker-Prager: sheared past yield, the stress stays on the cone and 
         INFO("psi " << psi);
         const Real phi = 30, c = 5e3;
         const auto l = law("type DruckerPrager; E 1e7; nu 0.3; phi 30; c 5e3; psi " + std::to_string(psi) + ";");
-        const Real t = std::tan(phi * M_PI / 180), aPhi = t / std::sqrt(9 + 12 * t * t), kc = 3 * c / std::sqrt(9 + 12 * t * t);
-        const Real tp = std::tan(psi * M_PI / 180), aPsi = tp / std::sqrt(9 + 12 * tp * tp);
+        const auto [aPhi, kc, aPsi] = planeStrainCone(phi, c, psi);
         Tensor eps = Tensor::Zero();
         eps(0, 1) = eps(1, 0) = 1;  // simple shear
         SoilPointState st;
@@ -99,12 +110,41 @@ TEST_CASE("Drucker-Prager: sheared past yield, the stress stays on the cone and 
     }
 }
 
+TEST_CASE("Drucker-Prager: sheared in plane strain to steady flow, the in-plane stress is at Mohr-Coulomb's limit for any psi", "[soil][constitutive]") {
+    // Shear with no out-of-plane strain, from an isotropic 50 kPa, with the
+    // in-plane dilation the flow rule takes (sin psi per unit of principal
+    // strain difference; none for psi 0): once the flow is steady the stress
+    // no longer changes, so the out-of-plane plastic strain is zero too, and
+    // the in-plane radius t = (s1 - s3)/2 must equal -p sin(phi) + c cos(phi),
+    // p the in-plane mean: a plane-strain Mohr-Coulomb soil's strength,
+    // whatever its dilatancy. (The associated form of the match gave 28.7
+    // degrees for psi 0.)
+    for (Real psi : {0.0, 10.0, 30.0})
+        for (Real c : {0.0, 5e3}) {
+            INFO("psi " << psi << ", c " << c);
+            const auto l = law("type DruckerPrager; E 1e7; nu 0.3; phi 30; c " + std::to_string(c) + "; psi " + std::to_string(psi) + ";");
+            Tensor eps = Tensor::Zero();
+            eps(0, 1) = eps(1, 0) = 1;
+            eps(0, 0) = eps(1, 1) = std::sin(psi * M_PI / 180);
+            SoilPointState st;
+            Tensor s = isotropic(-50e3), previous = s;
+            for (int k = 0; k < 200; ++k) {
+                previous = s;
+                s = drive(*l, s, eps, 100, 1e-5, st);
+            }
+            REQUIRE(st.plasticStrain > 0);
+            CHECK((s - previous).norm() < 1e-6 * s.norm());  // steady
+            const Real p = (s(0, 0) + s(1, 1)) / 2;
+            const Real t = std::sqrt(0.25 * std::pow(s(0, 0) - s(1, 1), 2) + s(0, 1) * s(0, 1));
+            CHECK(t == Approx(-p * std::sin(M_PI / 6) + c * std::cos(M_PI / 6)).epsilon(1e-6));
+        }
+}
+
 TEST_CASE("Drucker-Prager: pulled apart, the stress goes to the apex and the tension cut-off", "[soil][constitutive]") {
     const auto l = law("type DruckerPrager; E 1e7; nu 0.3; phi 30; c 5e3;");
-    const Real t = std::tan(M_PI / 6), aPhi = t / std::sqrt(9 + 12 * t * t), kc = 3 * 5e3 / std::sqrt(9 + 12 * t * t);
     SoilPointState st;
     const Tensor s = drive(*l, Tensor::Zero(), Tensor::Identity(), 50, 1e-4, st);  // isotropic extension
-    CHECK(I1(s) / 3 == Approx(kc / (3 * aPhi)).epsilon(1e-12));
+    CHECK(I1(s) / 3 == Approx(5e3 / std::tan(M_PI / 6)).epsilon(1e-12));  // Mohr-Coulomb's apex, c cot(phi), for psi 0
     CHECK(sqrtJ2(s) == Approx(0).margin(1e-9));
     // A cohesionless sand carries no tension at all.
     const auto sand = law("type DruckerPrager; E 1e7; nu 0.3; phi 35; c 0;");
@@ -112,7 +152,7 @@ TEST_CASE("Drucker-Prager: pulled apart, the stress goes to the apex and the ten
     Tensor e = Tensor::Zero();
     e(1, 1) = 1;
     const Tensor s2 = drive(*sand, isotropic(-1e3), e, 100, 1e-4, st2);
-    const Real a35 = std::tan(35 * M_PI / 180) / std::sqrt(9 + 12 * std::pow(std::tan(35 * M_PI / 180), 2));
+    const Real a35 = planeStrainCone(35, 0, 0).aPhi;
     CHECK(I1(s2) <= 1e-9);                          // no mean tension
     CHECK(a35 * I1(s2) + sqrtJ2(s2) <= 1e-9 * 1e3);  // on or inside the cone through the origin
     // tensileStrength caps the mean stress below the apex.

@@ -1,11 +1,20 @@
 // DruckerPrager: elastic-perfectly plastic soil (Bui et al. 2008), yield
 //   f = alpha_phi I1 + sqrt(J2) - k_c <= 0   (tension positive)
 // matched to Mohr-Coulomb's friction angle phi and cohesion c, in plane strain
-// (default; alpha_phi = tan phi/sqrt(9 + 12 tan^2 phi), k_c = 3 c/sqrt(9 + 12
-// tan^2 phi)) or on the triaxial-compression meridian (the outer cone:
+// (default) or on the triaxial-compression meridian (the outer cone:
 // alpha_phi = 2 sin phi/(sqrt3 (3 - sin phi)), k_c = 6 c cos phi/(sqrt3 (3 - sin phi))).
 // Non-associated flow with the potential g = alpha_psi I1 + sqrt(J2), psi the
 // dilatancy angle (default 0: no plastic volume change).
+//
+// The plane-strain match is the one for this flow rule (docs/theory.md): in
+// plastic flow with no out-of-plane strain, s_zz = -2 alpha_psi sqrt(J2), and
+// the cone gives the in-plane Mohr-Coulomb limit exactly when
+//   alpha_phi = sin phi / (3 (sqrt(1 - 3 alpha_psi^2) + alpha_psi sin phi)),
+//   k_c = c cos phi (1 - 3 alpha_phi alpha_psi) / sqrt(1 - 3 alpha_psi^2),
+//   alpha_psi = tan psi / sqrt(9 + 12 tan^2 psi)  (the in-plane dilatancy psi).
+// For psi = phi (associated) this is the familiar tan phi / sqrt(9 + 12 tan^2
+// phi); for psi = 0, sin phi / 3 and c cos phi. The associated form used with
+// psi = 0 (as before) gave 28.7 degrees of plane-strain friction for phi 30.
 //
 // The return is the exact closest-point projection for this cone: from the
 // elastic trial stress, dlambda = f/(9 K alpha_phi alpha_psi + G) and
@@ -34,10 +43,16 @@ public:
         if (psi_ > phi_) d.fail("psi", "the dilatancy angle must not exceed the friction angle phi (" + std::to_string(phi_) + ")");
         if (phi_ == 0 && c_ == 0) d.fail("c", "phi 0 and c 0 is a soil with no strength: give a friction angle or a cohesion");
         match_ = d.getWordOrDefault("match", {"planeStrain", "triaxialCompression"}, "planeStrain");
-        alphaPhi_ = alpha(phi_);
         alphaPsi_ = alpha(psi_);
-        kc_ = match_ == "planeStrain" ? 3 * c_ / std::sqrt(9 + 12 * std::pow(std::tan(rad(phi_)), 2))
-                                      : 6 * c_ * std::cos(rad(phi_)) / (std::sqrt(3.0) * (3 - std::sin(rad(phi_))));
+        const Real sp = std::sin(rad(phi_)), cp = std::cos(rad(phi_));
+        if (match_ == "planeStrain") {
+            const Real root = std::sqrt(1 - 3 * alphaPsi_ * alphaPsi_);
+            alphaPhi_ = sp / (3 * (root + alphaPsi_ * sp));
+            kc_ = c_ * cp * (1 - 3 * alphaPhi_ * alphaPsi_) / root;
+        } else {
+            alphaPhi_ = alpha(phi_);
+            kc_ = 6 * c_ * cp / (std::sqrt(3.0) * (3 - sp));
+        }
         const Real apex = alphaPhi_ > 0 ? kc_ / (3 * alphaPhi_) : std::numeric_limits<Real>::infinity();
         tension_ = apex;
         if (d.found("tensileStrength")) {
@@ -80,6 +95,7 @@ public:
 
 private:
     static Real rad(Real deg) { return deg * M_PI / 180; }
+    // The cone's slope for an angle: the plane-strain form (associated) or the outer cone's.
     Real alpha(Real angle) const {
         const Real t = std::tan(rad(angle)), s = std::sin(rad(angle));
         return match_ == "planeStrain" ? t / std::sqrt(9 + 12 * t * t) : 2 * s / (std::sqrt(3.0) * (3 - s));
