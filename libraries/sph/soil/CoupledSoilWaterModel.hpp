@@ -28,7 +28,7 @@ public:
     }
 
     std::string describe() const override {
-        return liquid_.describe() + "\n         moving soil coupled with the water (drag both ways, pore pressure)\n         " + soil_.describe();
+        return liquid_.describe() + "\n         moving soil coupled with the water (drag both ways, pore pressure)\n         " + soil_.describeAs("soil skeleton");
     }
     Real h() const override { return liquid_.h(); }
     Real kernelRadius() const override { return liquid_.kernelRadius(); }

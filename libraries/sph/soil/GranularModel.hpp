@@ -42,9 +42,11 @@ public:
         prm_.g = g;
     }
 
-    std::string describe() const override {
+    std::string describe() const override { return describeAs("dry moving soil (no liquid)"); }
+    // The skeleton's log lines under a name of what it is part of (the coupled model's "moving soil").
+    std::string describeAs(const char* what) const {
         std::ostringstream o;
-        o << "kernel " << s_.kernel << ", h/dp " << s_.hCoeff << ", dry moving soil (no liquid)\n         " << sk_.summary();
+        o << "kernel " << s_.kernel << ", h/dp " << s_.hCoeff << ", " << what << "\n         " << sk_.summary();
         if (!bodies_.empty()) o << "\nWall bodies: " << bodies_.describe();
         return o.str();
     }
