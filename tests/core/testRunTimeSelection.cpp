@@ -43,7 +43,7 @@ TEST_CASE("each family lists its built-in types, each once", "[core][selection]"
     for (const char* n : {"probes", "lineSample", "surgeFront", "freeSurfaceHeight", "particleCount", "waterContent", "waterLevel", "waterExtent"})
         CHECK(listed(fos, n));
     CHECK(FunctionObjectSelection<3>::names() == fos);
-    CHECK(shapeNames() == std::vector<std::string>{"box", "cylinder", "rotatedBox", "stl"});
+    CHECK(shapeNames() == std::vector<std::string>{"box", "cylinder", "polygon", "rotatedBox", "stl"});
     CHECK(ShapeSelection<3>::names() == shapeNames());
     CHECK(listed(PermeabilityLawSelection::names(), "absolute"));
     CHECK(listed(PermeabilityLawSelection::names(), "vanGenuchtenMualem"));
