@@ -2,7 +2,8 @@
 // (skeleton elastoplastic). A layer at rest carries its weight and K0, a
 // geostatic start stays put, a block slides on a floor at its wall friction
 // angle, a paddle close to the trough does not push the soil into it, a
-// restart equals an uninterrupted run, and bad input is refused.
+// surcharge on the surface is carried down, a restart equals an
+// uninterrupted run, and bad input is refused.
 #include "../solver/CaseFixture.hpp"
 #include "../support/ErrorOf.hpp"
 
@@ -315,6 +316,87 @@ TEST_CASE("mobile soil: a restart equals an uninterrupted run", "[soil][mobile][
     CHECK(parts.read("0.02/solid") == whole.read("0.02/solid"));
 }
 
+TEST_CASE("mobile soil: a surcharge on the surface is carried at every depth, sigma_v = q + rho_d g z", "[soil][mobile][physics]") {
+    // From zero stress, damped, as the weight alone above: the stress below
+    // comes from the top row's load only, through the stress divergence.
+    TempDir c("soilSurcharge");
+    LayerCase k;
+    const Real q = 2000;  // three times the layer's own weight at the floor
+    k.mobileSoil = "initialStress zero; damping 1000; surcharge 2000;";
+    k.endTime = 0.2;
+    writeLayerCase(c, k);
+    const auto r = run(c);
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    CHECK_THAT(r.output, Contains("surcharge 2000 Pa"));
+    auto s = soilAt(c, timeName(k.endTime));
+    const auto& syy = s.field("stressYY");
+    const auto& load = s.field("surcharge");
+    Real top = 0;
+    for (const auto& x : s.x) top = std::max(top, x[1]);
+    top += k.dp / 2;
+    int checked = 0;
+    Real force = 0, deepest = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        force += s.m[i] * load[i];
+        if (load[i] > 0) deepest = std::max(deepest, top - s.x[i][1]);
+        const Real z = top - s.x[i][1];
+        if (z < 0.25 * k.height || z > 0.85 * k.height) continue;
+        INFO("depth " << z);
+        CHECK(syy[i] == Approx(-(q + k.rhoDry * g0 * z)).epsilon(0.02));
+        ++checked;
+    }
+    CHECK(force == Approx(q * k.width));  // q over the surface, per unit depth
+    CHECK(deepest < 3 * k.dp);            // spread over the top rows only
+    CHECK(checked > 50);
+}
+
+TEST_CASE("mobile soil: a layer started geostatic under its surcharge stays put", "[soil][mobile][physics]") {
+    TempDir c("soilSurchargeGeostatic");
+    LayerCase k;
+    k.law = "type DruckerPrager; E 1e6; nu 0.3; phi 40; c 0;";
+    k.mobileSoil = "initialStress geostatic; surcharge 2000;";
+    k.endTime = 0.05;
+    writeLayerCase(c, k);
+    const auto r = run(c);
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    auto s0 = soilAt(c, "0"), s = soilAt(c, timeName(k.endTime));
+    REQUIRE(s.size() == s0.size());
+    Real move = 0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+        for (std::size_t j = 0; j < s0.size(); ++j)
+            if (s0.id[j] == s.id[i]) {
+                Vec<2> d = s.x[i] - s0.x[j];
+                d[0] -= k.width * std::round(d[0] / k.width);
+                move = std::max(move, d.norm());
+            }
+    // Without the load in the start's stress the top row would be driven down by 3 times the layer's weight.
+    CHECK(move < 0.1 * k.dp);
+}
+
+TEST_CASE("mobile soil: a restart during a surcharge's ramp equals an uninterrupted run", "[soil][mobile][restart]") {
+    LayerCase k;
+    k.mobileSoil = "initialStress geostatic; surcharge 2000; surchargeRamp 0.015;";  // still rising at the restart
+    k.endTime = 0.02;
+    k.writeInterval = 0.01;
+    TempDir whole("surchargeRestartWhole"), parts("surchargeRestartParts");
+    writeLayerCase(whole, k);
+    REQUIRE(run(whole).exitCode == 0);
+    LayerCase first = k;
+    first.endTime = 0.01;
+    writeLayerCase(parts, first);
+    REQUIRE(run(parts).exitCode == 0);
+    writeLayerCase(parts, k);
+    const auto r = run(parts, false);
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    CHECK_THAT(r.output, Contains("(restart)"));
+    CHECK(parts.read("0.02/solid") == whole.read("0.02/solid"));
+    // The ramp loads the soil: the end differs from the start.
+    CHECK(whole.read("0.02/solid") != whole.read("0/solid"));
+}
+
 TEST_CASE("mobile soil: bad input names the file, the entry and the choices", "[soil][mobile][input]") {
     auto err = [](const std::string& text) {
         return std::string(testsupport::errorOf([&] { SkeletonProperties::read(Dictionary::fromString(text, "constant/soilProperties")); }).what());
@@ -336,6 +418,9 @@ TEST_CASE("mobile soil: bad input names the file, the entry and the choices", "[
     CHECK_THAT(err(law + " mobileSoil { initialStress zero; K0 0.5; }"), Contains("geostatic"));
     CHECK_THAT(err(law + " mobileSoil { initialStress wet; }"), Contains("geostatic") && Contains("zero") && Contains("undrained"));
     CHECK_THAT(err(law + " mobileSoil 3;"), Contains("sub-dictionary"));
+    CHECK_THAT(err(law + " mobileSoil { surcharge -5; }"), Contains("surcharge"));
+    CHECK_THAT(err(law + " mobileSoil { surchargeRamp 0.1; }"), Contains("surchargeRamp") && Contains("surcharge q;"));
+    CHECK(SkeletonProperties::read(Dictionary::fromString(law + " mobileSoil { surcharge 500; surchargeRamp 0.1; }")).surchargeFactor(0.05) == Approx(0.5));
     CHECK(SkeletonProperties::read(Dictionary::fromString("model improved;")).mobile == false);
 
     // An undrained start shares the weight with pore water: a dry soil has none.
@@ -347,6 +432,17 @@ TEST_CASE("mobile soil: bad input names the file, the entry and the choices", "[
         const auto r = run(c);
         CHECK(r.exitCode != 0);
         CHECK_THAT(r.output, Contains("soilProperties") && Contains("undrained") && Contains("pore water"));
+    }
+    // A surcharge acts along gravity: none in a case without it.
+    {
+        TempDir c("surchargeNoGravity");
+        LayerCase k;
+        k.mobileSoil = "initialStress zero; surcharge 100;";
+        writeLayerCase(c, k);
+        c.write("constant/g", gravity(0, 0));
+        const auto r = run(c);
+        CHECK(r.exitCode != 0);
+        CHECK_THAT(r.output, Contains("soilProperties") && Contains("surcharge") && Contains("g = 0"));
     }
     // A misspelt key of the dry case's soilProperties stops the solver, naming it.
     {

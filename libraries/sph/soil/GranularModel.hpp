@@ -14,6 +14,7 @@
 #include "sph/soil/UndrainedStart.hpp"
 #include "sph/soil/SkeletonProperties.hpp"
 #include "sph/soil/SoilStress.hpp"
+#include "sph/soil/Surcharge.hpp"
 #include "sph/soil/SoilWallState.hpp"
 #include "sph/walls/WallBodies.hpp"
 
@@ -92,8 +93,12 @@ public:
         if (sk_.undrained && !(rhoW_ > 0 && waterKw_ > 0))
             throw std::runtime_error("constant/soilProperties: mobileSoil initialStress undrained needs pore water (a liquid in the case); "
                                      "a dry soil starts geostatic or zero");
+        if (sk_.surcharge > 0 && !(g_.norm() > 0))
+            throw std::runtime_error("constant/soilProperties: mobileSoil surcharge loads the soil along gravity, and this case has g = 0");
+        loadFactor_ = sk_.surchargeFactor(t);
         if (freshStart && sk_.geostatic) {
-            soil::geostaticStress(S, g_, sk_.K0 >= 0 ? sk_.K0 : sk_.law->restLateralRatio(), dp_, sigma_, waterX_, rhoW_);
+            soil::geostaticStress(S, g_, sk_.K0 >= 0 ? sk_.K0 : sk_.law->restLateralRatio(), dp_, sigma_, waterX_, rhoW_,
+                                  sk_.surcharge * sk_.surchargeFactor(t));
             if (sk_.undrained) undrainedU_ = soil::undrainedShare(S, *sk_.law, g_, waterKw_, sigma_);
             // Onto the yield surface: a K0 state may lie outside a weak soil's cone.
             std::vector<Tensor> zero(S.size(), Tensor::Zero());
@@ -109,9 +114,16 @@ public:
             frictionStiffness_ = rhoRef_ * prm_.c * prm_.c * std::pow(dp_, D - 2);
         }
         updateLists(p, true);
+        if (freshStart && sk_.surcharge > 0) {
+            auto& a = S.hasField(soil::surchargeField) ? S.field(soil::surchargeField) : S.addField(soil::surchargeField);
+            a = soil::surchargeShares(S, pairs_, kernel_, g_, dp_, sk_.surcharge);
+        }
         walls(p);
         pairState(S);
-        if (freshStart) soil::skeletonAcceleration<D, K>(S, soilState_, pairs_, p.wall.x, wallState_, soilWall_, kernel_, prm_);
+        if (freshStart) {
+            soil::skeletonAcceleration<D, K>(S, soilState_, pairs_, p.wall.x, wallState_, soilWall_, kernel_, prm_);
+            soil::addSurcharge(S, g_, loadFactor_);
+        }
         soil::scatterStress(S, sigma_, state_);
     }
 
@@ -146,6 +158,7 @@ public:
             kickDrift<D>(S, box_, dt, rep, kick);
             if (rep.nonFinite) return;
             bodies_.move(p.wall, time);
+            loadFactor_ = sk_.surchargeFactor(time);  // time: the step's end, where its forces are
         }
         typename Timers::Scope t(this->timers_, "neighbour search");
         const bool reorder = s_.reorderInterval > 0 && index % s_.reorderInterval == 0;
@@ -212,6 +225,7 @@ public:
         if (coulomb()) limitFriction(p);
         soil::skeletonAcceleration<D, K>(S, soilState_, pairs_, p.wall.x, wallState_, soilWall_, kernel_, prm_,
                                          poreAcc_.size() == S.size() ? &poreAcc_ : nullptr);
+        soil::addSurcharge(S, g_, loadFactor_);
     }
     void finishStep(ParticleSet<D>& S) {
         soil::scatterStress(S, sigma_, state_);
@@ -324,6 +338,7 @@ private:
     Schemes s_;
     SkeletonProperties sk_;
     Vec<D> g_;
+    Real loadFactor_ = 1;  // the surcharge's share of q now
     Box<D> box_;
     Real dp_;
     K kernel_;

@@ -20,7 +20,7 @@ SkeletonProperties SkeletonProperties::read(const Dictionary& d) {
     s.law = readLaw<ConstitutiveLaw>(d, "constitutiveLaw", "DruckerPrager");
     if (const Dictionary* m = d.subDictPtr("mobileSoil")) {
         m->checkKeys({"alpha", "beta", "artificialStress", "stressExponent", "damping", "maxDilation", "wall", "delta",
-                      "wallContact", "initialStress", "K0"});
+                      "wallContact", "initialStress", "K0", "surcharge", "surchargeRamp"});
         if (m->found("alpha")) s.alpha = m->getInRange("alpha", 0, 10);
         if (m->found("beta")) s.beta = m->getInRange("beta", 0, 10);
         if (m->found("artificialStress")) s.artificialStress = m->getInRange("artificialStress", 0, 1);
@@ -43,6 +43,11 @@ SkeletonProperties SkeletonProperties::read(const Dictionary& d) {
             if (!s.geostatic) m->fail("K0", "K0 sets the geostatic start: it needs initialStress geostatic (or undrained)");
             s.K0 = m->getInRange("K0", 0, 3);
         }
+        if (m->found("surcharge")) s.surcharge = m->getInRange("surcharge", 0, 1e9);
+        if (m->found("surchargeRamp")) {
+            if (!(s.surcharge > 0)) m->fail("surchargeRamp", "surchargeRamp is the rise time of 'surcharge q;' (q in Pa), which is not set");
+            s.surchargeRamp = m->getInRange("surchargeRamp", 0, 1e6);
+        }
     } else if (d.found("mobileSoil")) {
         d.fail("mobileSoil", "expected a sub-dictionary { alpha 0.1; artificialStress 0.5; wall noSlip; }");
     }
@@ -62,6 +67,10 @@ std::string SkeletonProperties::summary() const {
     else o << ", no contact push";
     o << "; initial stress " << (undrained ? "undrained (the skeleton's share 1 - B of the geostatic)" : geostatic ? "geostatic" : "zero");
     if (geostatic) o << " (K0 " << (K0 >= 0 ? K0 : law->restLateralRatio()) << ")";
+    if (surcharge > 0) {
+        o << "; surcharge " << surcharge << " Pa on the surface";
+        if (surchargeRamp > 0) o << " (ramped up over " << surchargeRamp << " s)";
+    }
     return o.str();
 }
 

@@ -7,6 +7,7 @@
 #include "sph/core/Types.hpp"
 #include "sph/soil/ConstitutiveLaw.hpp"
 
+#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -48,6 +49,12 @@ struct SkeletonProperties {
     // the rest as an excess pressure.
     bool undrained = false;
     Real K0 = -1;  // < 0: the law's own (nu/(1 - nu) for an elastic soil)
+    // A uniform load q [Pa] on the soil's surface as it is at the start
+    // (Surcharge.hpp; 0: none), on at once or ramped up linearly over the
+    // first surchargeRamp seconds (from t = 0, so a restart needs no record).
+    Real surcharge = 0, surchargeRamp = 0;
+    // The share of q acting at time t.
+    Real surchargeFactor(Real t) const { return surchargeRamp > 0 ? std::clamp(t / surchargeRamp, Real(0), Real(1)) : Real(1); }
 
     static SkeletonProperties read(const Dictionary& soilProperties);
     std::string summary() const;

@@ -135,10 +135,11 @@ struct SoilColumns {
 // stress, each layer below the water table weighing (rho - (1 - n) rho_w) g
 // (buoyancy). The water table is the top of the liquid in the particle's
 // column (its highest particle plus dp/2), or the highest liquid overall
-// where a column holds none.
+// where a column holds none. A surcharge q on the surface (Surcharge.hpp)
+// adds q to every particle's sigma_v.
 template <int D>
 void geostaticStress(const ParticleSet<D>& S, const Vec<D>& g, Real K0, Real dp, std::vector<Tensor>& sigma,
-                     const std::vector<Vec<D>>& waterX = {}, Real rhoW = 0) {
+                     const std::vector<Vec<D>>& waterX = {}, Real rhoW = 0, Real surcharge = 0) {
     const Real gm = g.norm();
     if (gm == 0) return;
     const SoilColumns<D> column(g, dp);
@@ -165,7 +166,7 @@ void geostaticStress(const ParticleSet<D>& S, const Vec<D>& g, Real K0, Real dp,
     for (std::size_t i = 0; i < S.size(); ++i) {
         const Real z = up.dot(S.x[i]);
         const Real depth = top.at(column(S.x[i])) + dp / 2 - z;
-        Real sv = -S.rho[i] * gm * depth;
+        Real sv = -S.rho[i] * gm * depth - surcharge;
         if (wet && n) {
             const auto it = water.find(column(S.x[i]));
             const Real table = (it != water.end() ? it->second : waterMax) + dp / 2;
