@@ -122,9 +122,21 @@ struct SoilColumns {
         if constexpr (D == 3) e2 = up.cross(e1);
     }
     std::pair<long, long> operator()(const Vec<D>& x) const {
-        const long a = std::lround(x.dot(e1) / dp), b = D == 3 ? std::lround(x.dot(e2) / dp) : 0;
+        const long a = std::lround(x.dot(e1) / dp - o1), b = D == 3 ? std::lround(x.dot(e2) / dp - o2) : 0;
         return std::pair<long, long>(a, b);
     }
+    // Columns centred on x0's, so that a lattice through x0 is never on a
+    // rounding tie: a lattice at (k + 1/2) dp, as the fill's, read x/dp at
+    // 0.49999... or 0.5 and put two lattice columns into one (the surcharge
+    // then lost one column's load in twenty).
+    SoilColumns& centredOn(const Vec<D>& x0) {
+        o1 = x0.dot(e1) / dp - std::round(x0.dot(e1) / dp);
+        o2 = D == 3 ? x0.dot(e2) / dp - std::round(x0.dot(e2) / dp) : 0;
+        return *this;
+    }
+
+private:
+    Real o1 = 0, o2 = 0;
 };
 
 // The geostatic state of a soil at rest: sigma_v = -rho |g| depth along g and

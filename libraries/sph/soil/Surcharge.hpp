@@ -28,7 +28,8 @@ inline constexpr const char* surchargeField = "surcharge";
 // left the stress alternating by +-3 % from row to row down to 10 dp.
 template <int D, class K, class Pairs>
 std::vector<Real> surchargeShares(const ParticleSet<D>& S, const Pairs& pairs, const K& kernel, const Vec<D>& g, Real dp, Real q) {
-    const SoilColumns<D> column(g, dp);
+    SoilColumns<D> column(g, dp);
+    if (!S.empty()) column.centredOn(S.x.front());
     std::vector<Real> w(S.size(), 0);
     for (std::size_t i = 0; i < S.size(); ++i) {
         Vec<D> grad = Vec<D>::Zero();
