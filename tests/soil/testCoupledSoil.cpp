@@ -388,6 +388,73 @@ TEST_CASE("water in a moving soil: the floor carries the weight of the soil and 
     }
 }
 
+// The rows of a postProcessing file (time first), comments skipped.
+std::vector<std::vector<Real>> rowsOf(const std::string& text) {
+    std::vector<std::vector<Real>> rows;
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream l(line);
+        std::vector<Real> row;
+        for (Real v; l >> v;) row.push_back(v);
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+TEST_CASE("water in a moving soil: with the conservative pore force an undrained surcharge reaches the floor whole, and the pore water takes Skempton's B of it", "[soil][coupled][walls][physics]") {
+    // K 1e-7: no water drains in the run, so the load, ramped up over 0.01 s,
+    // is shared as at once: B = 1/(1 + n M/K_w). The layer rings at its
+    // undrained wave's period (a few ms); the means over the last 28 ms are
+    // the state it rings about. With the liquid keeping n_i of its pressure
+    // force (mobileSoil poreForce interpolated) the floor carried 0.9 % less
+    // than the load (1.1 % at c0 40, E 1e5, where B is 0.967).
+    TempDir c("coupledSurcharge");
+    CoupledCase k;
+    k.dp = 0.0025;
+    k.width = 0.025;
+    k.soilHeight = 0.05;
+    k.waterHeight = 0.07;
+    k.K = 1e-7;
+    k.law = "type linearElastic; E 1e5; nu 0.3;";
+    const Real q = 2000, ramp = 0.01;
+    k.mobileSoil = "initialStress geostatic; surcharge 2000; surchargeRamp 0.01; damping 100; poreForce conservative;";
+    k.endTime = 0.04;
+    k.wallMotion = "floor { body 0; type fixed; origin (0 0); }\n";
+    k.functions = "floorLoad { type wallForces; writeControl timeStep; writeInterval 5; }\n"
+                  "pore { type probes; fields (pressure); probeLocations ((0.0125 0.01) (0.0125 0.025)); writeControl timeStep; writeInterval 5; }";
+    writeCoupledCase(c, k);
+    const auto r = run(c);
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    const auto S = soilAt(c, "0"), L = liquidAt(c, "0");
+    const Real weight = g0 * totalMass(S, L);
+    const Real M = 1e5 * 0.7 / (1.3 * 0.4), Kw = rhoW * 20 * 20, B = 1 / (1 + k.n * M / Kw);
+    Real load = 0, expected = 0;
+    int n = 0;
+    for (const auto& row : rowsOf(c.read("postProcessing/floorLoad/0/floorLoad.dat")))
+        if (row[0] >= 0.012) {
+            load += -row[2];
+            expected += weight + q * k.width * std::min(row[0] / ramp, Real(1));
+            ++n;
+        }
+    REQUIRE(n > 20);
+    CHECK(load / expected == Approx(1).epsilon(0.005));
+    for (int probe : {0, 1}) {
+        const Real y = probe == 0 ? 0.01 : 0.025;
+        Real u = 0;
+        int m = 0;
+        for (const auto& row : rowsOf(c.read("postProcessing/pore/0/pore.dat")))
+            if (row[0] >= 0.012) {
+                u += row[1 + probe] - rhoW * g0 * (k.waterHeight - y);
+                ++m;
+            }
+        INFO("probe at y " << y);
+        CHECK(u / m / (B * q) == Approx(1).epsilon(0.01));
+    }
+}
+
 TEST_CASE("water in a moving soil: a paddle turns through saturated soil, and a restart equals an uninterrupted run", "[soil][coupled][walls][restart]") {
     CoupledCase k;
     k.law = "type DruckerPrager; E 1e6; nu 0.3; phi 30; c 0;";

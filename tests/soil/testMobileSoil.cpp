@@ -418,6 +418,9 @@ TEST_CASE("mobile soil: bad input names the file, the entry and the choices", "[
     CHECK_THAT(err(law + " mobileSoil { initialStress zero; K0 0.5; }"), Contains("geostatic"));
     CHECK_THAT(err(law + " mobileSoil { initialStress wet; }"), Contains("geostatic") && Contains("zero") && Contains("undrained"));
     CHECK_THAT(err(law + " mobileSoil 3;"), Contains("sub-dictionary"));
+    CHECK_THAT(err(law + " mobileSoil { poreForce exact; }"), Contains("poreForce") && Contains("conservative") && Contains("interpolated"));
+    CHECK_FALSE(SkeletonProperties::read(Dictionary::fromString(law)).conservativePoreForce);
+    CHECK(SkeletonProperties::read(Dictionary::fromString(law + " mobileSoil { poreForce conservative; }")).conservativePoreForce);
     CHECK_THAT(err(law + " mobileSoil { surcharge -5; }"), Contains("surcharge"));
     CHECK_THAT(err(law + " mobileSoil { surchargeRamp 0.1; }"), Contains("surchargeRamp") && Contains("surcharge q;"));
     CHECK(SkeletonProperties::read(Dictionary::fromString(law + " mobileSoil { surcharge 500; surchargeRamp 0.1; }")).surchargeFactor(0.05) == Approx(0.5));

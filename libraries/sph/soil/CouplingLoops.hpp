@@ -39,6 +39,7 @@ struct DragExchange {
     std::vector<std::size_t> soilEntry;
     std::vector<Real> poreV;      // porePressureAcceleration: V_i and (m_i / n_i) a_p,i per liquid particle
     std::vector<Vec<D>> poreG;
+    std::vector<Real> poreNorm;   // max(S_L, S_S) per soil particle (0: no liquid near)
     void resize(std::size_t n) { J.resize(n); invWeight.resize(n); hs.resize(n); }
     // After the lists are built or renumbered: entry k of solidLiq row j is
     // entry soilEntry[k] of liqSolid (CrossList::none: not listed there).
@@ -192,6 +193,7 @@ void porePressureAcceleration(const ParticleSet<D>& S, const ParticleSet<D>& L, 
     const long NL = static_cast<long>(L.size());
     ex.poreV.resize(L.size());
     ex.poreG.resize(L.size());
+    ex.poreNorm.resize(S.size());
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < NL; ++i) {
         ex.poreV[i] = L.m[i] / L.rho[i];
@@ -208,7 +210,35 @@ void porePressureAcceleration(const ParticleSet<D>& S, const ParticleSet<D>& L, 
             f += W * ex.poreG[i];
         });
         const Real norm = std::max(SL, soilShare[j]);
+        ex.poreNorm[j] = norm;
         acc[j] = norm > 0 ? Vec<D>(-f / (norm * rs[j])) : Vec<D>::Zero();
+    }
+}
+
+// mobileSoil poreForce conservative: liquid particle i hands the soil
+// s_i = sum_j V_s,j W_ij / max(S_L, S_S)_j of its pressure force m_i p_i
+// (p_i its pressure term before nEff_i; porePressureAcceleration), and kept
+// nEff_i of it. The two add to 1 only where the liquid's normalisation and the
+// soil's agree: in the soil's interior, not across its surface or at a wall.
+// The liquid now keeps 1 - s_i, so each pair term's pressure force reaches the
+// two phases whole and their pressure forces sum to the walls' reaction. (The
+// soil's force, and with it Archimedes' buoyancy at rest, is unchanged; the
+// liquid at a soil surface then rests on another pressure profile.) Measured
+// where it matters, an undrained load carried by the pore water: with the
+// interpolated default the floor carried 0.96 of the load (docs/validation.md).
+template <int D>
+void keepUntakenPressure(ParticleSet<D>& L, const LiquidWork<D>& w, const std::vector<Vec<D>>& pressureAcc, const CrossList<D>& liqSolid,
+                         const SolidConstants& sc, const DragExchange<D>& ex) {
+    const long N = static_cast<long>(L.size());
+#pragma omp parallel for schedule(static, 64)
+    for (long i = 0; i < N; ++i) {
+        Real s = 0;
+        liqSolid.forEachEntry(std::size_t(i), [&](std::size_t k, std::uint32_t j) {
+            const Real norm = ex.poreNorm[j];
+            if (norm > 0) s += ex.kept.W[k] * sc.trueVolume[j] / norm;
+        });
+        // a = nEff p + rest: nEff p becomes (1 - s) p.
+        L.a[i] += ((1 - s) / w.nEff[i] - 1) * pressureAcc[i];
     }
 }
 

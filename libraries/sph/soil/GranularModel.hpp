@@ -57,6 +57,7 @@ public:
     std::function<Real(Real)> kernelValue() const override { K k = kernel_; return [k](Real r) { return k.W(r); }; }
     Real rho0() const override { return rhoRef_; }
     Vec<D> gravity() const override { return g_; }
+    bool conservativePoreForce() const { return sk_.conservativePoreForce; }
     const Box<D>& domain() const override { return box_; }
     std::size_t integrated(const Particles<D>& p) const override { return p.solid.size(); }
     std::string statistics() const override {

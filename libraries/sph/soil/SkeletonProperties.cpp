@@ -20,7 +20,7 @@ SkeletonProperties SkeletonProperties::read(const Dictionary& d) {
     s.law = readLaw<ConstitutiveLaw>(d, "constitutiveLaw", "DruckerPrager");
     if (const Dictionary* m = d.subDictPtr("mobileSoil")) {
         m->checkKeys({"alpha", "beta", "artificialStress", "stressExponent", "damping", "maxDilation", "wall", "delta",
-                      "wallContact", "initialStress", "K0", "surcharge", "surchargeRamp"});
+                      "wallContact", "initialStress", "K0", "surcharge", "surchargeRamp", "poreForce"});
         if (m->found("alpha")) s.alpha = m->getInRange("alpha", 0, 10);
         if (m->found("beta")) s.beta = m->getInRange("beta", 0, 10);
         if (m->found("artificialStress")) s.artificialStress = m->getInRange("artificialStress", 0, 1);
@@ -43,6 +43,7 @@ SkeletonProperties SkeletonProperties::read(const Dictionary& d) {
             if (!s.geostatic) m->fail("K0", "K0 sets the geostatic start: it needs initialStress geostatic (or undrained)");
             s.K0 = m->getInRange("K0", 0, 3);
         }
+        s.conservativePoreForce = m->getWordOrDefault("poreForce", {"interpolated", "conservative"}, "interpolated") == "conservative";
         if (m->found("surcharge")) s.surcharge = m->getInRange("surcharge", 0, 1e9);
         if (m->found("surchargeRamp")) {
             if (!(s.surcharge > 0)) m->fail("surchargeRamp", "surchargeRamp is the rise time of 'surcharge q;' (q in Pa), which is not set");
@@ -67,6 +68,7 @@ std::string SkeletonProperties::summary() const {
     else o << ", no contact push";
     o << "; initial stress " << (undrained ? "undrained (the skeleton's share 1 - B of the geostatic)" : geostatic ? "geostatic" : "zero");
     if (geostatic) o << " (K0 " << (K0 >= 0 ? K0 : law->restLateralRatio()) << ")";
+    o << "; pore force " << (conservativePoreForce ? "conservative" : "interpolated");
     if (surcharge > 0) {
         o << "; surcharge " << surcharge << " Pa on the surface";
         if (surchargeRamp > 0) o << " (ramped up over " << surchargeRamp << " s)";

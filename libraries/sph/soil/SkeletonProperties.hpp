@@ -49,6 +49,12 @@ struct SkeletonProperties {
     // the rest as an excess pressure.
     bool undrained = false;
     Real K0 = -1;  // < 0: the law's own (nu/(1 - nu) for an elastic soil)
+    // The pore pressure's force on the soil (CouplingLoops.hpp): interpolated
+    // (default: the liquid keeps n_i of its pressure force; about 1 % of an
+    // undrained load is lost), or conservative (the liquid keeps what the soil
+    // does not take, so the two phases' pressure forces add to the whole; a
+    // submerged collapse of a coarse sand blew up with it: not the default).
+    bool conservativePoreForce = false;
     // A uniform load q [Pa] on the soil's surface as it is at the start
     // (Surcharge.hpp; 0: none), on at once or ramped up linearly over the
     // first surchargeRamp seconds (from t = 0, so a restart needs no record).

@@ -185,9 +185,10 @@ public:
     }
     // grad p/rho_s at each soil particle, from the liquid's pressure force now.
     // soilShare: the soil's own sum_k V_k W at each soil particle (GranularModel::stepShares, soilShares at the start).
-    void poreAcceleration(const Particles<D>& p, const std::vector<Real>& soilShare, std::vector<Vec<D>>& acc) {
+    void poreAcceleration(Particles<D>& p, const std::vector<Real>& soilShare, std::vector<Vec<D>>& acc) {
         typename Timers::Scope t(this->timers_, "forces");
         soil::porePressureAcceleration<D>(p.solid, p.liquid, w_, pressureAcc_, solidLiq_, soilShare, exchange_, acc);
+        if (conservativePore_) soil::keepUntakenPressure<D>(p.liquid, w_, pressureAcc_, liqSolid_, sc_, exchange_);
     }
 private:
     // v <- v e^{-beta tau} + a (1 - e^{-beta tau})/beta: exact for the linear drag
@@ -582,6 +583,8 @@ public:
         });
         return f;
     }
+    // mobileSoil poreForce conservative (CouplingLoops.hpp, keepUntakenPressure).
+    void setConservativePoreForce(bool on) { conservativePore_ = on; }
     // Walls that move (constant/wallMotion): the lists see their displacement too.
     void setMovingWalls(bool moving) { movingWalls_ = moving; }
 
@@ -604,6 +607,7 @@ private:
     std::vector<Real> conductivity_;   // the soil's K now (the conductivity law's)
     std::vector<Vec<D>> pressureAcc_;  // a moving soil's pore force reads the liquid's pressure acceleration
     bool mobile_ = false;
+    bool conservativePore_ = false;    // mobileSoil poreForce conservative
     bool restartH_ = false;            // the first neighbourhood of a restart reads h from the time folder
     std::vector<Vec<D>> fixedX0_;
     std::vector<Real> fixedH0_;
