@@ -74,6 +74,22 @@ std::string timeName(Real t) {
     return o.str();
 }
 
+// The largest displacement of a layer's particles (matched by id) between
+// two time folders, periodic in x over the layer's width.
+Real largestMove(const TempDir& c, const LayerCase& k) {
+    const auto s0 = soilAt(c, "0"), s = soilAt(c, timeName(k.endTime));
+    REQUIRE(s.size() == s0.size());
+    Real move = 0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+        for (std::size_t j = 0; j < s0.size(); ++j)
+            if (s0.id[j] == s.id[i]) {
+                Vec<2> d = s.x[i] - s0.x[j];
+                d[0] -= k.width * std::round(d[0] / k.width);  // periodic in x
+                move = std::max(move, d.norm());
+            }
+    return move;
+}
+
 }  // namespace
 
 TEST_CASE("mobile soil: a dry layer settles to sigma_v = rho_d g z and sigma_h = K0 sigma_v", "[soil][mobile][physics]") {
@@ -107,33 +123,30 @@ TEST_CASE("mobile soil: a dry layer settles to sigma_v = rho_d g z and sigma_h =
     CHECK(checked > 50);
 }
 
-TEST_CASE("mobile soil: a Drucker-Prager layer started geostatic stays put", "[soil][mobile][physics]") {
-    TempDir c("soilLayerGeostatic");
-    LayerCase k;
-    // phi 40: the K0 state (nu 0.3) lies inside the cone (at phi 30 it does not, and the start returns onto it).
-    k.law = "type DruckerPrager; E 1e6; nu 0.3; phi 40; c 0;";
-    k.mobileSoil = "initialStress geostatic;";
-    k.endTime = 0.1;
-    writeLayerCase(c, k);
-    const auto r = run(c);
-    INFO(r.output);
-    REQUIRE(r.exitCode == 0);
-    auto s0 = soilAt(c, "0"), s = soilAt(c, timeName(k.endTime));
-    REQUIRE(s.size() == s0.size());
-    Real creep = 0;
-    for (std::size_t i = 0; i < s.size(); ++i)
-        for (std::size_t j = 0; j < s0.size(); ++j)
-            if (s0.id[j] == s.id[i]) {
-                Vec<2> d = s.x[i] - s0.x[j];
-                d[0] -= k.width * std::round(d[0] / k.width);  // periodic in x
-                creep = std::max(creep, d.norm());
+TEST_CASE("mobile soil: a Drucker-Prager layer started geostatic stays put, with and without a surcharge", "[soil][mobile][physics]") {
+    // With q 2000 Pa the load is three times the layer's weight at the floor:
+    // without it in the start's stress the top rows would be driven down.
+    for (const Real q : {0.0, 2000.0}) {
+        DYNAMIC_SECTION("surcharge " << q << " Pa") {
+            TempDir c("soilLayerGeostatic");
+            LayerCase k;
+            // phi 40: the K0 state (nu 0.3) lies inside the cone (at phi 30 it does not, and the start returns onto it).
+            k.law = "type DruckerPrager; E 1e6; nu 0.3; phi 40; c 0;";
+            k.mobileSoil = "initialStress geostatic; surcharge " + std::to_string(q) + ";";
+            k.endTime = 0.1;
+            writeLayerCase(c, k);
+            const auto r = run(c);
+            INFO(r.output);
+            REQUIRE(r.exitCode == 0);
+            CHECK(largestMove(c, k) < 0.1 * k.dp);
+            const auto s = soilAt(c, timeName(k.endTime));
+            const auto& syy = s.extra.at("stressYY");
+            for (std::size_t i = 0; i < s.size(); ++i) {
+                const Real z = k.height - s.x[i][1];
+                if (z < 0.25 * k.height || z > 0.85 * k.height) continue;
+                CHECK(syy[i] == Approx(-(q + k.rhoDry * g0 * z)).epsilon(0.02));
             }
-    CHECK(creep < 0.1 * k.dp);
-    const auto& syy = s.field("stressYY");
-    for (std::size_t i = 0; i < s.size(); ++i) {
-        const Real z = k.height - s.x[i][1];
-        if (z < 0.25 * k.height || z > 0.85 * k.height) continue;
-        CHECK(syy[i] == Approx(-k.rhoDry * g0 * z).epsilon(0.02));
+        }
     }
 }
 
@@ -295,25 +308,31 @@ TEST_CASE("mobile soil: a paddle turning close to the trough does not push the s
     CHECK(times == 12);
 }
 
-TEST_CASE("mobile soil: a restart equals an uninterrupted run", "[soil][mobile][restart]") {
-    LayerCase k;
-    k.law = "type DruckerPrager; E 1e6; nu 0.3; phi 30; c 0;";
-    k.mobileSoil = "initialStress zero;";  // settling: every field changes
-    k.endTime = 0.02;
-    k.writeInterval = 0.01;
-    TempDir whole("soilRestartWhole"), parts("soilRestartParts");
-    writeLayerCase(whole, k);
-    REQUIRE(run(whole).exitCode == 0);
-    LayerCase first = k;
-    first.endTime = 0.01;
-    writeLayerCase(parts, first);
-    REQUIRE(run(parts).exitCode == 0);
-    writeLayerCase(parts, k);
-    const auto r = run(parts, false);
-    INFO(r.output);
-    REQUIRE(r.exitCode == 0);
-    CHECK_THAT(r.output, Contains("(restart)"));
-    CHECK(parts.read("0.02/solid") == whole.read("0.02/solid"));
+TEST_CASE("mobile soil: a restart equals an uninterrupted run, also during a surcharge's ramp", "[soil][mobile][restart]") {
+    // Settling from zero stress (every field changes), and a load still rising at the restart.
+    for (const char* start : {"initialStress zero;", "initialStress geostatic; surcharge 2000; surchargeRamp 0.015;"}) {
+        DYNAMIC_SECTION(start) {
+            LayerCase k;
+            k.law = "type DruckerPrager; E 1e6; nu 0.3; phi 30; c 0;";
+            k.mobileSoil = start;
+            k.endTime = 0.02;
+            k.writeInterval = 0.01;
+            TempDir whole("soilRestartWhole"), parts("soilRestartParts");
+            writeLayerCase(whole, k);
+            REQUIRE(run(whole).exitCode == 0);
+            LayerCase first = k;
+            first.endTime = 0.01;
+            writeLayerCase(parts, first);
+            REQUIRE(run(parts).exitCode == 0);
+            writeLayerCase(parts, k);
+            const auto r = run(parts, false);
+            INFO(r.output);
+            REQUIRE(r.exitCode == 0);
+            CHECK_THAT(r.output, Contains("(restart)"));
+            CHECK(parts.read("0.02/solid") == whole.read("0.02/solid"));
+            CHECK(whole.read("0.02/solid") != whole.read("0/solid"));
+        }
+    }
 }
 
 TEST_CASE("mobile soil: a surcharge on the surface is carried at every depth, sigma_v = q + rho_d g z", "[soil][mobile][physics]") {
@@ -349,52 +368,6 @@ TEST_CASE("mobile soil: a surcharge on the surface is carried at every depth, si
     CHECK(force == Approx(q * k.width));  // q over the surface, per unit depth
     CHECK(deepest < 3 * k.dp);            // spread over the top rows only
     CHECK(checked > 50);
-}
-
-TEST_CASE("mobile soil: a layer started geostatic under its surcharge stays put", "[soil][mobile][physics]") {
-    TempDir c("soilSurchargeGeostatic");
-    LayerCase k;
-    k.law = "type DruckerPrager; E 1e6; nu 0.3; phi 40; c 0;";
-    k.mobileSoil = "initialStress geostatic; surcharge 2000;";
-    k.endTime = 0.05;
-    writeLayerCase(c, k);
-    const auto r = run(c);
-    INFO(r.output);
-    REQUIRE(r.exitCode == 0);
-    auto s0 = soilAt(c, "0"), s = soilAt(c, timeName(k.endTime));
-    REQUIRE(s.size() == s0.size());
-    Real move = 0;
-    for (std::size_t i = 0; i < s.size(); ++i)
-        for (std::size_t j = 0; j < s0.size(); ++j)
-            if (s0.id[j] == s.id[i]) {
-                Vec<2> d = s.x[i] - s0.x[j];
-                d[0] -= k.width * std::round(d[0] / k.width);
-                move = std::max(move, d.norm());
-            }
-    // Without the load in the start's stress the top row would be driven down by 3 times the layer's weight.
-    CHECK(move < 0.1 * k.dp);
-}
-
-TEST_CASE("mobile soil: a restart during a surcharge's ramp equals an uninterrupted run", "[soil][mobile][restart]") {
-    LayerCase k;
-    k.mobileSoil = "initialStress geostatic; surcharge 2000; surchargeRamp 0.015;";  // still rising at the restart
-    k.endTime = 0.02;
-    k.writeInterval = 0.01;
-    TempDir whole("surchargeRestartWhole"), parts("surchargeRestartParts");
-    writeLayerCase(whole, k);
-    REQUIRE(run(whole).exitCode == 0);
-    LayerCase first = k;
-    first.endTime = 0.01;
-    writeLayerCase(parts, first);
-    REQUIRE(run(parts).exitCode == 0);
-    writeLayerCase(parts, k);
-    const auto r = run(parts, false);
-    INFO(r.output);
-    REQUIRE(r.exitCode == 0);
-    CHECK_THAT(r.output, Contains("(restart)"));
-    CHECK(parts.read("0.02/solid") == whole.read("0.02/solid"));
-    // The ramp loads the soil: the end differs from the start.
-    CHECK(whole.read("0.02/solid") != whole.read("0/solid"));
 }
 
 TEST_CASE("mobile soil: bad input names the file, the entry and the choices", "[soil][mobile][input]") {
