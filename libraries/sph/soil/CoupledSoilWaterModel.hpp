@@ -24,8 +24,8 @@ class CoupledSoilWaterModel : public StepModel<D> {
 public:
     CoupledSoilWaterModel(SoilWaterModel<D, K> liquid, GranularModel<D, K> soil)
         : liquid_(std::move(liquid)), soil_(std::move(soil)) {
-        liquid_.setMovingWalls(soil_.movingWalls());
-        liquid_.setConservativePoreForce(soil_.conservativePoreForce());  // the soil's drift moves them, before the liquid's lists are checked
+        liquid_.setMovingWalls(soil_.movingWalls());  // the soil's drift moves them, before the liquid's lists are checked
+        liquid_.setConservativePoreForce(soil_.conservativePoreForce());
     }
 
     std::string describe() const override {

@@ -224,8 +224,9 @@ void porePressureAcceleration(const ParticleSet<D>& S, const ParticleSet<D>& L, 
 // two phases whole and their pressure forces sum to the walls' reaction. (The
 // soil's force, and with it Archimedes' buoyancy at rest, is unchanged; the
 // liquid at a soil surface then rests on another pressure profile.) Measured
-// where it matters, an undrained load carried by the pore water: with the
-// interpolated default the floor carried 0.96 of the load (docs/validation.md).
+// where it matters, an undrained load carried by the pore water: the floor
+// carried 0.998 of it, and 0.989-0.991 with the interpolated default
+// (docs/validation.md). Not the default: a submerged collapse blew up with it.
 template <int D>
 void keepUntakenPressure(ParticleSet<D>& L, const LiquidWork<D>& w, const std::vector<Vec<D>>& pressureAcc, const CrossList<D>& liqSolid,
                          const SolidConstants& sc, const DragExchange<D>& ex) {

@@ -4,11 +4,11 @@
 // that a consolidation starts under. At the fresh start each column of the
 // soil (SoilColumns, width dp) takes the force q dp^(D-1) along gravity,
 // spread over its top rows (surchargeShares), held as an acceleration in the
-// soil field `surcharge`
-// (restart state; the particles keep it as they move). The geostatic and
-// undrained starts count q in sigma_v (geostaticStress), so a start under
-// the load is at rest. Soil that later rises above the loaded row is not
-// loaded: this is a load on the surface as it was, not a plate that follows.
+// soil field `surcharge` (restart state; the particles keep it as they move).
+// The geostatic and undrained starts count the load acting at the start in
+// sigma_v (geostaticStress), so a start under it is at rest; surchargeRamp
+// raises it linearly from t = 0. Soil that later rises above the loaded rows
+// is not loaded: a load on the surface as it was, not a plate that follows.
 #include "sph/particles/ParticleSet.hpp"
 #include "sph/soil/SoilStress.hpp"
 
