@@ -404,10 +404,11 @@ std::vector<std::vector<Real>> rowsOf(const std::string& text) {
 }
 
 TEST_CASE("water in a moving soil: with the conservative pore force an undrained surcharge reaches the floor whole, and the pore water takes Skempton's B of it", "[soil][coupled][walls][physics]") {
-    // K 1e-7: no water drains in the run, so the load, ramped up over 0.01 s,
-    // is shared as at once: B = 1/(1 + n M/K_w). The layer rings at its
-    // undrained wave's period (a few ms); the means over the last 28 ms are
-    // the state it rings about. With the liquid keeping n_i of its pressure
+    // K 1e-7: no water drains in the run, so the load, raised over 0.04 s,
+    // is shared as at once: B = 1/(1 + n M/K_w). The rise spans about four
+    // periods of the layer's undrained wave (about 10 ms at c0 20), so little
+    // rings (over one period, the cosine rise left 1.6 % off the floor's
+    // load); the means over the last 28 ms are the state it rings about. With the liquid keeping n_i of its pressure
     // force (mobileSoil poreForce interpolated) the floor carried 0.9 % less
     // than the load (1.1 % at c0 40, E 1e5, where B is 0.967).
     TempDir c("coupledSurcharge");
@@ -418,9 +419,9 @@ TEST_CASE("water in a moving soil: with the conservative pore force an undrained
     k.waterHeight = 0.07;
     k.K = 1e-7;
     k.law = "type linearElastic; E 1e5; nu 0.3;";
-    const Real q = 2000, ramp = 0.01;
-    k.mobileSoil = "initialStress geostatic; surcharge 2000; surchargeRamp 0.01; damping 100; poreForce conservative;";
-    k.endTime = 0.04;
+    const Real q = 2000, ramp = 0.04;
+    k.mobileSoil = "initialStress geostatic; surcharge 2000; surchargeRamp 0.04; damping 100; poreForce conservative;";
+    k.endTime = 0.07;
     k.wallMotion = "floor { body 0; type fixed; origin (0 0); }\n";
     k.functions = "floorLoad { type wallForces; writeControl timeStep; writeInterval 5; }\n"
                   "pore { type probes; fields (pressure); probeLocations ((0.0125 0.01) (0.0125 0.025)); writeControl timeStep; writeInterval 5; }";
@@ -434,9 +435,9 @@ TEST_CASE("water in a moving soil: with the conservative pore force an undrained
     Real load = 0, expected = 0;
     int n = 0;
     for (const auto& row : rowsOf(c.read("postProcessing/floorLoad/0/floorLoad.dat")))
-        if (row[0] >= 0.012) {
+        if (row[0] >= ramp + 0.002) {
             load += -row[2];
-            expected += weight + q * k.width * std::min(row[0] / ramp, Real(1));
+            expected += weight + q * k.width;
             ++n;
         }
     REQUIRE(n > 20);
@@ -446,7 +447,7 @@ TEST_CASE("water in a moving soil: with the conservative pore force an undrained
         Real u = 0;
         int m = 0;
         for (const auto& row : rowsOf(c.read("postProcessing/pore/0/pore.dat")))
-            if (row[0] >= 0.012) {
+            if (row[0] >= ramp + 0.002) {
                 u += row[1 + probe] - rhoW * g0 * (k.waterHeight - y);
                 ++m;
             }

@@ -396,7 +396,15 @@ TEST_CASE("mobile soil: bad input names the file, the entry and the choices", "[
     CHECK(SkeletonProperties::read(Dictionary::fromString(law + " mobileSoil { poreForce conservative; }")).conservativePoreForce);
     CHECK_THAT(err(law + " mobileSoil { surcharge -5; }"), Contains("surcharge"));
     CHECK_THAT(err(law + " mobileSoil { surchargeRamp 0.1; }"), Contains("surchargeRamp") && Contains("surcharge q;"));
-    CHECK(SkeletonProperties::read(Dictionary::fromString(law + " mobileSoil { surcharge 500; surchargeRamp 0.1; }")).surchargeFactor(0.05) == Approx(0.5));
+    {  // the rise is half a cosine: its rate starts and ends at zero (a linear rise's kinks ring the layer)
+        const auto sk = SkeletonProperties::read(Dictionary::fromString(law + " mobileSoil { surcharge 500; surchargeRamp 0.1; }"));
+        CHECK(sk.surchargeFactor(0.05) == Approx(0.5));
+        CHECK(sk.surchargeFactor(0.025) == Approx(0.5 * (1 - std::cos(M_PI / 4))));
+        CHECK(sk.surchargeFactor(0.001) < 1e-3);  // linear: 0.01
+        CHECK(1 - sk.surchargeFactor(0.099) < 1e-3);
+        CHECK(sk.surchargeFactor(-1) == 0);
+        CHECK(sk.surchargeFactor(0.2) == 1);
+    }
     CHECK(SkeletonProperties::read(Dictionary::fromString("model improved;")).mobile == false);
 
     // An undrained start shares the weight with pore water: a dry soil has none.

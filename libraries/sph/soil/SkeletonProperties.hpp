@@ -8,6 +8,7 @@
 #include "sph/soil/ConstitutiveLaw.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -56,11 +57,18 @@ struct SkeletonProperties {
     // submerged collapse of a coarse sand blew up with it: not the default).
     bool conservativePoreForce = false;
     // A uniform load q [Pa] on the soil's surface as it is at the start
-    // (Surcharge.hpp; 0: none), on at once or ramped up linearly over the
-    // first surchargeRamp seconds (from t = 0, so a restart needs no record).
+    // (Surcharge.hpp; 0: none), on at once or raised over the first
+    // surchargeRamp seconds (from t = 0, so a restart needs no record).
     Real surcharge = 0, surchargeRamp = 0;
-    // The share of q acting at time t.
-    Real surchargeFactor(Real t) const { return surchargeRamp > 0 ? std::clamp(t / surchargeRamp, Real(0), Real(1)) : Real(1); }
+    // The share of q acting at time t: half a cosine over the ramp, so the
+    // load's rate starts and ends at zero (a linear ramp's kinks left the
+    // consolidation layer ringing by up to 17 % of q, by how many of its
+    // periods the ramp spanned).
+    Real surchargeFactor(Real t) const {
+        if (!(surchargeRamp > 0)) return 1;
+        const Real s = std::clamp(t / surchargeRamp, Real(0), Real(1));
+        return Real(0.5) * (1 - std::cos(Real(M_PI) * s));
+    }
 
     static SkeletonProperties read(const Dictionary& soilProperties);
     std::string summary() const;

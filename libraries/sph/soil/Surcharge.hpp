@@ -7,7 +7,7 @@
 // soil field `surcharge` (restart state; the particles keep it as they move).
 // The geostatic and undrained starts count the load acting at the start in
 // sigma_v (geostaticStress), so a start under it is at rest; surchargeRamp
-// raises it linearly from t = 0. Soil that later rises above the loaded rows
+// raises it smoothly (half a cosine) from t = 0. Soil that later rises above the loaded rows
 // is not loaded: a load on the surface as it was, not a plate that follows.
 #include "sph/particles/ParticleSet.hpp"
 #include "sph/soil/SoilStress.hpp"
