@@ -26,6 +26,7 @@ public:
         : liquid_(std::move(liquid)), soil_(std::move(soil)) {
         liquid_.setMovingWalls(soil_.movingWalls());  // the soil's drift moves them, before the liquid's lists are checked
         liquid_.setConservativePoreForce(soil_.conservativePoreForce());
+        liquid_.setPoreWaterContact(soil_.wallContactRange());
     }
 
     std::string describe() const override {

@@ -58,6 +58,7 @@ public:
     Real rho0() const override { return rhoRef_; }
     Vec<D> gravity() const override { return g_; }
     bool conservativePoreForce() const { return sk_.conservativePoreForce; }
+    Real wallContactRange() const { return sk_.wallContact * dp_; }  // m; its pore water's too
     const Box<D>& domain() const override { return box_; }
     std::size_t integrated(const Particles<D>& p) const override { return p.solid.size(); }
     std::string statistics() const override {

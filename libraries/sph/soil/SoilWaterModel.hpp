@@ -10,6 +10,7 @@
 #include "sph/liquid/LiquidProperties.hpp"
 #include "sph/soil/CouplingLoops.hpp"
 #include "sph/soil/OutflowBuffer.hpp"
+#include "sph/soil/PoreWaterContact.hpp"
 #include "sph/soil/SoilLoops.hpp"
 #include "sph/soil/SoilProperties.hpp"
 #include "sph/solver/StepModel.hpp"
@@ -571,6 +572,7 @@ private:
             soil::soilAcceleration<D, K, decltype(form)::value, decltype(visc)::value, decltype(pull)::value>(
                 L, w_, liqList_, p.wall, wallVolume_, liqWall_, h0_, mom_, pa);
         });
+        soil::addPoreWaterContact<D>(L, p.wall, liqWall_, contact_);
     }
 
 public:
@@ -581,10 +583,13 @@ public:
             f = soil::soilWallForces<D, K, decltype(form)::value, decltype(visc)::value, decltype(pull)::value>(
                 p.liquid, w_, p.wall, wallVolume_, liqWall_, h0_, mom_);
         });
+        soil::addPoreWaterContactLoads<D>(p.liquid, p.wall, liqWall_, contact_, f);
         return f;
     }
     // mobileSoil poreForce conservative (CouplingLoops.hpp, keepUntakenPressure).
     void setConservativePoreForce(bool on) { conservativePore_ = on; }
+    // A moving soil's wall contact holds its pore water too (PoreWaterContact.hpp); range in m, 0: off.
+    void setPoreWaterContact(Real range) { contact_ = {range, range > 0 ? lp_.c0 * lp_.c0 / (dp_ * range) : 0}; }
     // Walls that move (constant/wallMotion): the lists see their displacement too.
     void setMovingWalls(bool moving) { movingWalls_ = moving; }
 
@@ -608,6 +613,7 @@ private:
     std::vector<Vec<D>> pressureAcc_;  // a moving soil's pore force reads the liquid's pressure acceleration
     bool mobile_ = false;
     bool conservativePore_ = false;    // mobileSoil poreForce conservative
+    soil::PoreWaterContact contact_;   // a moving soil's wall contact, for its pore water
     bool restartH_ = false;            // the first neighbourhood of a restart reads h from the time folder
     std::vector<Vec<D>> fixedX0_;
     std::vector<Real> fixedH0_;
