@@ -215,31 +215,48 @@ void porePressureAcceleration(const ParticleSet<D>& S, const ParticleSet<D>& L, 
     }
 }
 
-// mobileSoil poreForce conservative: liquid particle i hands the soil
-// s_i = sum_j V_s,j W_ij / max(S_L, S_S)_j of its pressure force m_i p_i
-// (p_i its pressure term before nEff_i; porePressureAcceleration), and kept
-// nEff_i of it. The two add to 1 only where the liquid's normalisation and the
-// soil's agree: in the soil's interior, not across its surface or at a wall.
-// The liquid now keeps 1 - s_i, so each pair term's pressure force reaches the
-// two phases whole and their pressure forces sum to the walls' reaction. (The
-// soil's force, and with it Archimedes' buoyancy at rest, is unchanged; the
-// liquid at a soil surface then rests on another pressure profile.) Measured
-// where it matters, an undrained load carried by the pore water: the floor
-// carried 0.998 of it, and 0.989-0.991 with the interpolated default
-// (docs/validation.md). Not the default: a submerged collapse blew up with it.
+// mobileSoil poreForce conservative: liquid particle i keeps nEff_i of its
+// pressure force m_i p_i (p_i its pressure term before nEff_i), as with the
+// interpolated default, and the soil takes the rest, 1 - nEff_i: its
+// interpolated share s_i = sum_j V_s,j W_ij / max(S_L, S_S)_j
+// (porePressureAcceleration) and the remainder (1 - nEff_i - s_i), spread over
+// i's soil neighbours by V_s,j W_ij. So each pair term's pressure force reaches
+// the two phases whole, and their pressure forces sum to the walls' reaction.
+// The remainder is non-zero where the two normalisations disagree: across the
+// soil's surface and next to a wall (+-0.04 from row to row at a vertical wall).
+// It goes to the soil because the skeleton can carry it at rest; the liquid
+// cannot. When the liquid kept 1 - s_i instead, the liquid's rows next to the
+// side wall of saturatedSlope's coarse column rose and sank by 1.3-1.5 mm/s
+// over soil at rest (a net 0.9 m/s^2 up and down, K 1e-2 m/s), and a particle
+// carried up the wall into the corner at the soil's top went into the wall;
+// the run blew up at 2.61 s (docs/validation.md). Measured where it matters,
+// an undrained load carried by the pore water: the floor carried 0.998 of it
+// (testCoupledSoil), and 0.989-0.991 with the interpolated default.
+// Call after porePressureAcceleration (its norms); acc as there.
 template <int D>
-void keepUntakenPressure(ParticleSet<D>& L, const LiquidWork<D>& w, const std::vector<Vec<D>>& pressureAcc, const CrossList<D>& liqSolid,
-                         const SolidConstants& sc, const DragExchange<D>& ex) {
-    const long N = static_cast<long>(L.size());
+void addUntakenPressure(const ParticleSet<D>& S, const ParticleSet<D>& L, const LiquidWork<D>& w,
+                        const CrossList<D>& liqSolid, const CrossList<D>& solidLiq,
+                        const SolidConstants& sc, DragExchange<D>& ex, std::vector<Vec<D>>& acc) {
+    const long NL = static_cast<long>(L.size());
+    // Per liquid particle: (1 - nEff_i - s_i) m_i p_i / sum_j V_s,j W_ij, into poreG (read no further this step).
 #pragma omp parallel for schedule(static, 64)
-    for (long i = 0; i < N; ++i) {
-        Real s = 0;
+    for (long i = 0; i < NL; ++i) {
+        Real s = 0, phi = 0;
         liqSolid.forEachEntry(std::size_t(i), [&](std::size_t k, std::uint32_t j) {
+            const Real vw = ex.kept.W[k] * sc.trueVolume[j];
+            phi += vw;
             const Real norm = ex.poreNorm[j];
-            if (norm > 0) s += ex.kept.W[k] * sc.trueVolume[j] / norm;
+            if (norm > 0) s += vw / norm;
         });
-        // a = nEff p + rest: nEff p becomes (1 - s) p.
-        L.a[i] += ((1 - s) / w.nEff[i] - 1) * pressureAcc[i];
+        ex.poreG[i] = phi > 0 ? Vec<D>(((1 - w.nEff[i] - s) / phi) * ex.poreG[i]) : Vec<D>::Zero();
+    }
+    const auto& rs = S.extra.at("soilDensity");
+    const long N = static_cast<long>(S.size());
+#pragma omp parallel for schedule(static)
+    for (long j = 0; j < N; ++j) {
+        Vec<D> f = Vec<D>::Zero();
+        solidLiq.forEachEntry(std::size_t(j), [&](std::size_t k, std::uint32_t i) { f += ex.soilSideW(k) * ex.poreG[i]; });
+        acc[j] -= f / rs[j];  // V_s,j f is the force; V_s,j / m_j = 1 / rho_s,j
     }
 }
 

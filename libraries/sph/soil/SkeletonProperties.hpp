@@ -52,9 +52,9 @@ struct SkeletonProperties {
     Real K0 = -1;  // < 0: the law's own (nu/(1 - nu) for an elastic soil)
     // The pore pressure's force on the soil (CouplingLoops.hpp): interpolated
     // (default: the liquid keeps n_i of its pressure force; about 1 % of an
-    // undrained load is lost), or conservative (the liquid keeps what the soil
-    // does not take, so the two phases' pressure forces add to the whole; a
-    // submerged collapse of a coarse sand blew up with it: not the default).
+    // undrained load is lost), or conservative (the liquid keeps n_i and the
+    // soil takes all the rest, so the two phases' pressure forces add to the
+    // whole; the soil's buoyancy is off by +-3 % in the rows at a wall).
     bool conservativePoreForce = false;
     // A uniform load q [Pa] on the soil's surface as it is at the start
     // (Surcharge.hpp; 0: none), on at once or raised over the first

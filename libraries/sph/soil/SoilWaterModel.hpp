@@ -189,7 +189,7 @@ public:
     void poreAcceleration(Particles<D>& p, const std::vector<Real>& soilShare, std::vector<Vec<D>>& acc) {
         typename Timers::Scope t(this->timers_, "forces");
         soil::porePressureAcceleration<D>(p.solid, p.liquid, w_, pressureAcc_, solidLiq_, soilShare, exchange_, acc);
-        if (conservativePore_) soil::keepUntakenPressure<D>(p.liquid, w_, pressureAcc_, liqSolid_, sc_, exchange_);
+        if (conservativePore_) soil::addUntakenPressure<D>(p.solid, p.liquid, w_, liqSolid_, solidLiq_, sc_, exchange_, acc);
     }
 private:
     // v <- v e^{-beta tau} + a (1 - e^{-beta tau})/beta: exact for the linear drag
@@ -586,7 +586,7 @@ public:
         soil::addPoreWaterContactLoads<D>(p.liquid, p.wall, liqWall_, contact_, f);
         return f;
     }
-    // mobileSoil poreForce conservative (CouplingLoops.hpp, keepUntakenPressure).
+    // mobileSoil poreForce conservative (CouplingLoops.hpp, addUntakenPressure).
     void setConservativePoreForce(bool on) { conservativePore_ = on; }
     // A moving soil's wall contact holds its pore water too (PoreWaterContact.hpp); range in m, 0: off.
     void setPoreWaterContact(Real range) { contact_ = {range, range > 0 ? lp_.c0 * lp_.c0 / (dp_ * range) : 0}; }
