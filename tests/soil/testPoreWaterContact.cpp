@@ -1,4 +1,4 @@
-// A moving soil's pore water against walls (issue 14, PoreWaterContact.hpp):
+// A moving soil's pore water against walls (issue 14, soil/WallContact.hpp):
 // a paddle that sweeps saturated sand close to the floor dilates it and puts
 // its pore water in tension; the Adami walls take that tension and pulled
 // liquid particles into the floor and the paddle. The soil's wall contact

@@ -83,8 +83,7 @@ public:
         prm_.c = sk_.law->pWaveSpeed(rhoRef_);
         // The contact's stiffness is the soil's own: an overlap delta pushes
         // back like the oedometric stress E_oed delta/r0 on a particle of size dp.
-        prm_.contactRange = sk_.wallContact * dp_;
-        prm_.contactStiffness = prm_.contactRange > 0 ? prm_.c * prm_.c / (dp_ * prm_.contactRange) : 0;
+        prm_.contact = soil::WallContact::of(sk_.wallContact * dp_, prm_.c, dp_);
         soil::addStressFields(S);
         soil::gatherStress(S, sigma_, state_);
         if (!freshStart && S.hasField(poreField[0])) {

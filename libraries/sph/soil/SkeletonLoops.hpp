@@ -7,7 +7,7 @@
 //    + (R_i + R_j) f_ij^n - Pi_ij I) grad_i W_ij + g - damping v_i,
 //    R the artificial stress (SoilStress.hpp), f_ij = W(r)/W(dp), Pi_ij
 //    Monaghan's artificial viscosity on the P-wave speed;
-//  - wall contact: a soil particle closer than contactRange to a wall
+//  - wall contact: a soil particle closer than contact.range to a wall
 //    particle is pushed back in proportion to the overlap (a penalty with the
 //    soil's own stiffness, GranularModel), so that no stress state drives it
 //    into the wall;
@@ -22,6 +22,7 @@
 #include "sph/neighbours/VerletList.hpp"
 #include "sph/particles/ParticleSet.hpp"
 #include "sph/soil/SoilStress.hpp"
+#include "sph/soil/WallContact.hpp"
 
 #include <cmath>
 #include <vector>
@@ -53,19 +54,8 @@ struct SkeletonParams {
     bool artificialStress = false;
     Real damping = 0;
     Vec<D> g = Vec<D>::Zero();
-    // Wall contact: within contactRange of a wall particle the soil is pushed
-    // back by contactStiffness (contactRange - r) along x_i - x_k (an
-    // acceleration; 0 range: off).
-    Real contactRange = 0, contactStiffness = 0;
+    WallContact contact;  // the push back from the walls (WallContact.hpp; 0 range: off)
 };
-
-// The contact push on a soil particle at x_ik from wall particle k (zero beyond the range).
-template <int D>
-inline Vec<D> wallContact(const SkeletonParams<D>& prm, const Vec<D>& xik, Real r2) {
-    if (!(r2 < prm.contactRange * prm.contactRange) || r2 <= 0) return Vec<D>::Zero();
-    const Real r = std::sqrt(r2);
-    return (prm.contactStiffness * (prm.contactRange - r) / r) * xik;
-}
 
 // The acceleration of soil particle i due to neighbour j (soil, or a wall with its soil state).
 template <int D, class K>
@@ -137,7 +127,7 @@ void skeletonRates(const ParticleSet<D>& S, const VerletList<D>& pairs, const st
 template <int D, class K>
 inline Vec<D> coulombWallPair(const SkeletonPair<D, K>& pair, const SkeletonParams<D>& prm, const SkeletonPairState<D>& wall,
                               std::uint32_t k, Real mi, const Vec<D>& xik, Real r2) {
-    Vec<D> a = wallContact(prm, xik, r2);
+    Vec<D> a = prm.contact.push(xik, r2);
     if (wall.m[k] > 0) a += pair(wall.A[k], Mat<D>::Zero(), false, wall.m[k], wall.rho[k], wall.v[k], xik, r2);
     const Vec<D>& n = wall.n[k];
     a = a.dot(n) * n;
@@ -163,7 +153,7 @@ void skeletonAccelerationOf(ParticleSet<D>& S, const SkeletonPairState<D>& soil,
                 a += coulombWallPair(pair, prm, wall, k, mi, xik, r2);
             } else {  // the terms added one by one, as before Coulomb walls (the same round-off)
                 if (wall.m[k] > 0) a += pair(wall.A[k], Mat<D>::Zero(), false, wall.m[k], wall.rho[k], wall.v[k], xik, r2);
-                a += wallContact(prm, xik, r2);
+                a += prm.contact.push(xik, r2);
             }
         });
         S.a[i] = minusAcc ? Vec<D>(a - (*minusAcc)[i]) : a;
@@ -192,7 +182,7 @@ Vec<D> wallForceOnSoil(std::size_t k, const ParticleSet<D>& S, const SkeletonPai
         if constexpr (Friction) {
             f += S.m[i] * coulombWallPair(pair, prm, wall, std::uint32_t(k), S.m[i], xik, r2);
         } else {
-            f += S.m[i] * wallContact(prm, xik, r2);
+            f += S.m[i] * prm.contact.push(xik, r2);
             if (wall.m[k] > 0) f += S.m[i] * pair(wall.A[k], Mat<D>::Zero(), false, wall.m[k], wall.rho[k], wall.v[k], xik, r2);
         }
     });

@@ -14,6 +14,7 @@
 #include "sph/particles/ParticleSet.hpp"
 #include "sph/soil/ConductivityLaw.hpp"
 #include "sph/solver/Schemes.hpp"
+#include "sph/soil/WallContact.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -322,16 +323,26 @@ struct SoilMomentumPair {
     }
 };
 
+// With a moving skeleton the soil's wall contact holds its pore water too
+// (contact on; WallContact.hpp, with the liquid's c0). Why: the Adami walls
+// extrapolate the liquid's pressure; where a dilating soil puts its pore
+// water in tension (-1.2 kPa under a paddle that lifts the bed), a wall
+// particle takes the tension and the pair pulls the liquid towards it, the
+// closer the harder: particles went through the floor of the paddle mixer
+// with 1.5 cm clearance. A particle on a wall sits dp from the wall's first
+// row, so the range (0.75 dp by default) is only reached by one already on
+// its way in; a fixed skeleton leaves it off (its checks keep their numbers).
 template <int D, class K, PressureForm Form, Viscosity Visc, bool Pull = false>
 void soilAcceleration(ParticleSet<D>& liq, const LiquidWork<D>& w, const VerletList<D>& liqList,
                       const ParticleSet<D>& wall, const std::vector<Real>& wallVolume, const CrossList<D>& liqWall,
-                      Real hWall, const SoilMomentumParams<D>& prm, Vec<D>* pressureAcc = nullptr) {
+                      Real hWall, const SoilMomentumParams<D>& prm, Vec<D>* pressureAcc, const WallContact& contact) {
+    const bool touch = contact.on();
     const long N = static_cast<long>(liq.size());
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < N; ++i) {
         const SoilMomentumPair<D, K, Form, Visc, Pull> pair(prm, liq, w, std::size_t(i));
         const Real hi = w.h[i];
-        Vec<D> pres = Vec<D>::Zero(), visc = Vec<D>::Zero();
+        Vec<D> pres = Vec<D>::Zero(), visc = Vec<D>::Zero(), push = Vec<D>::Zero();
         liqList.forEach(i, liq.x, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
             const Real hij = Real(0.5) * (hi + w.h[j]);
             if (r2 >= K::supportFactor * K::supportFactor * hij * hij) return;
@@ -339,10 +350,12 @@ void soilAcceleration(ParticleSet<D>& liq, const LiquidWork<D>& w, const VerletL
         });
         const Real hiw = Real(0.5) * (hi + hWall), r2w = K::supportFactor * K::supportFactor * hiw * hiw;
         liqWall.forEach(i, liq.x, wall.x, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
+            if (touch) push += contact.push(xij, r2);
             if (r2 >= r2w) return;
             pair(wall.rho[j] * wallVolume[j], wall.p[j], wall.rho[j], wall.vb[j], xij, r2, hiw, pres, visc);
         });
         liq.a[i] = w.nEff[i] * pres + visc + prm.g;
+        if (touch) liq.a[i] += push;
         if (pressureAcc) pressureAcc[i] = w.nEff[i] * pres;  // a moving soil's pore force reads it (CouplingLoops.hpp)
     }
 }
@@ -357,12 +370,13 @@ void soilAcceleration(ParticleSet<D>& liq, const LiquidWork<D>& w, const VerletL
 template <int D, class K, PressureForm Form, Viscosity Visc, bool Pull = false>
 std::vector<Vec<D>> soilWallForces(const ParticleSet<D>& liq, const LiquidWork<D>& w, const ParticleSet<D>& wall,
                                    const std::vector<Real>& wallVolume, const CrossList<D>& liqWall, Real hWall,
-                                   const SoilMomentumParams<D>& prm) {
+                                   const SoilMomentumParams<D>& prm, const WallContact& contact) {
     std::vector<Vec<D>> f(wall.size(), Vec<D>::Zero());
     for (std::size_t i = 0; i < liq.size(); ++i) {
         const SoilMomentumPair<D, K, Form, Visc, Pull> pair(prm, liq, w, i);
         const Real hiw = Real(0.5) * (w.h[i] + hWall), r2w = K::supportFactor * K::supportFactor * hiw * hiw;
         liqWall.forEach(i, liq.x, wall.x, [&](std::uint32_t j, const Vec<D>& xij, Real r2) {
+            f[j] -= liq.m[i] * contact.push(xij, r2);
             if (r2 >= r2w) return;
             Vec<D> pres = Vec<D>::Zero(), visc = Vec<D>::Zero();
             pair(wall.rho[j] * wallVolume[j], wall.p[j], wall.rho[j], wall.vb[j], xij, r2, hiw, pres, visc);

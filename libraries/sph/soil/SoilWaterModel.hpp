@@ -10,7 +10,6 @@
 #include "sph/liquid/LiquidProperties.hpp"
 #include "sph/soil/CouplingLoops.hpp"
 #include "sph/soil/OutflowBuffer.hpp"
-#include "sph/soil/PoreWaterContact.hpp"
 #include "sph/soil/SoilLoops.hpp"
 #include "sph/soil/SoilProperties.hpp"
 #include "sph/solver/StepModel.hpp"
@@ -570,9 +569,8 @@ private:
         Vec<D>* pa = mobile_ ? pressureAcc_.data() : nullptr;
         momentumDispatch([&](auto form, auto pull, auto visc) {
             soil::soilAcceleration<D, K, decltype(form)::value, decltype(visc)::value, decltype(pull)::value>(
-                L, w_, liqList_, p.wall, wallVolume_, liqWall_, h0_, mom_, pa);
+                L, w_, liqList_, p.wall, wallVolume_, liqWall_, h0_, mom_, pa, contact_);
         });
-        soil::addPoreWaterContact<D>(L, p.wall, liqWall_, contact_);
     }
 
 public:
@@ -581,15 +579,14 @@ public:
         std::vector<Vec<D>> f;
         momentumDispatch([&](auto form, auto pull, auto visc) {
             f = soil::soilWallForces<D, K, decltype(form)::value, decltype(visc)::value, decltype(pull)::value>(
-                p.liquid, w_, p.wall, wallVolume_, liqWall_, h0_, mom_);
+                p.liquid, w_, p.wall, wallVolume_, liqWall_, h0_, mom_, contact_);
         });
-        soil::addPoreWaterContactLoads<D>(p.liquid, p.wall, liqWall_, contact_, f);
         return f;
     }
     // mobileSoil poreForce conservative (CouplingLoops.hpp, addUntakenPressure).
     void setConservativePoreForce(bool on) { conservativePore_ = on; }
-    // A moving soil's wall contact holds its pore water too (PoreWaterContact.hpp); range in m, 0: off.
-    void setPoreWaterContact(Real range) { contact_ = {range, range > 0 ? lp_.c0 * lp_.c0 / (dp_ * range) : 0}; }
+    // A moving soil's wall contact holds its pore water too (soilAcceleration); range in m, 0: off.
+    void setPoreWaterContact(Real range) { contact_ = soil::WallContact::of(range, lp_.c0, dp_); }
     // Walls that move (constant/wallMotion): the lists see their displacement too.
     void setMovingWalls(bool moving) { movingWalls_ = moving; }
 
@@ -613,7 +610,7 @@ private:
     std::vector<Vec<D>> pressureAcc_;  // a moving soil's pore force reads the liquid's pressure acceleration
     bool mobile_ = false;
     bool conservativePore_ = false;    // mobileSoil poreForce conservative
-    soil::PoreWaterContact contact_;   // a moving soil's wall contact, for its pore water
+    soil::WallContact contact_;        // a moving soil's wall contact, for its pore water
     bool restartH_ = false;            // the first neighbourhood of a restart reads h from the time folder
     std::vector<Vec<D>> fixedX0_;
     std::vector<Real> fixedH0_;
