@@ -9,7 +9,9 @@
 #include "sph/core/Reorder.hpp"
 #include "sph/liquid/LiquidProperties.hpp"
 #include "sph/soil/CouplingLoops.hpp"
+#include "sph/soil/MomentumDispatch.hpp"
 #include "sph/soil/OutflowBuffer.hpp"
+#include "sph/soil/PorePressure.hpp"
 #include "sph/soil/SoilLoops.hpp"
 #include "sph/soil/SoilProperties.hpp"
 #include "sph/solver/StepModel.hpp"
@@ -487,46 +489,13 @@ private:
 
     void pressures(Particles<D>& p) {
         auto& L = p.liquid;
-        const long N = static_cast<long>(L.size());
-        if (!unsaturated()) {
-            forThreadShares(N, [&](long b, long e) {
-                lp_.eos->pressures(L.rho.data() + b, w_.nEff.data() + b, L.p.data() + b, std::size_t(e - b));
-            });
-            outletPressures(L);
-            return;
-        }
-        // Partly saturated soil (docs/theory.md, "EOS pressure and suction"):
-        // - in the soil the EOS reads the intrinsic density from the water content,
-        //   rho0 theta/nEff: the continuity density, with its diffusion, does not
-        //   follow liquid spreading slowly into dry pores (theta 0.33 behind a front
-        //   at n = 0.485 when it was used);
-        // - where theta < thetaS the pores are partly empty: the water there carries
-        //   no EOS tension (no clumping at a front), only the suction;
-        // - the liquid's pressure is then p_EOS - S.
-        // - liquidDensity summation (saturated seepage): the bulk density itself is
-        //   rho0 theta in the soil, so the volumes m/rho of the pressure and
-        //   continuity sums tile space (the continuity density let theta drift to
-        //   0.45-0.50 at n = 0.4 in a falling-head test, and the flux with it).
-        const Real rho0 = lp_.rho0, floorBelow = sp_.unsaturated.retention.thetaS;
-        const bool summation = sp_.unsaturated.summationDensity;
-        Real* rhoI = intrinsic_.data();
-        forThreadShares(N, [&](long b, long e) {
-            for (long i = b; i < e; ++i) {
-                const bool inSoil = w_.porosity[i] < soilPorosityLimit;
-                if (inSoil && summation) L.rho[i] = rho0 * w_.theta[i];
-                rhoI[i] = (inSoil ? rho0 * w_.theta[i] : L.rho[i]) / w_.nEff[i];
-            }
-            lp_.eos->pressures(rhoI + b, nullptr, L.p.data() + b, std::size_t(e - b));
-            for (long i = b; i < e; ++i) {
-                if (w_.porosity[i] < soilPorosityLimit && w_.theta[i] < floorBelow) L.p[i] = std::max(L.p[i], Real(0));
-                L.p[i] -= suction_[i];
-            }
-        });
+        if (unsaturated())
+            soil::partlySaturatedPressures<D>(L, w_, *lp_.eos, lp_.rho0, sp_.unsaturated.retention.thetaS,
+                                              sp_.unsaturated.summationDensity, suction_, intrinsic_);
+        else
+            soil::saturatedPressures<D>(L, w_, *lp_.eos);
         outletPressures(L);
     }
-
-    // Porosity below which a liquid particle is in the soil (above: free liquid).
-    static constexpr Real soilPorosityLimit = 0.95;
 
     void wallState(Particles<D>& p) {
         soil::soilWallState<D, K>(p.wall, wallNEff_, p.liquid, w_, liqCells_, hMax_, h0_, *lp_.eos, g_);
@@ -541,28 +510,8 @@ private:
         }
     }
 
-    // One dispatch per loop: form, suction and viscosity are template arguments
-    // of the pair loop; fn(form, pull, viscosity) receives them as integral constants.
     template <class Fn>
-    void momentumDispatch(Fn&& fn) const {
-        auto viscosity = [&](auto form, auto pull) {
-            switch (s_.viscosity) {
-                case Viscosity::laminar: fn(form, pull, std::integral_constant<Viscosity, Viscosity::laminar>{}); break;
-                case Viscosity::artificial: fn(form, pull, std::integral_constant<Viscosity, Viscosity::artificial>{}); break;
-                case Viscosity::laminarArtificial: fn(form, pull, std::integral_constant<Viscosity, Viscosity::laminarArtificial>{}); break;
-                case Viscosity::laminarMonaghan: throw std::logic_error("laminarMonaghan with soil: the solver refuses it");
-            }
-        };
-        using Form = soil::PressureForm;
-        switch (form_) {
-            case Form::symmetric: viscosity(std::integral_constant<Form, Form::symmetric>{}, std::false_type{}); break;
-            case Form::difference: viscosity(std::integral_constant<Form, Form::difference>{}, std::false_type{}); break;
-            case Form::volume:
-                if (suctionOn()) viscosity(std::integral_constant<Form, Form::volume>{}, std::true_type{});
-                else viscosity(std::integral_constant<Form, Form::volume>{}, std::false_type{});
-                break;
-        }
-    }
+    void momentumDispatch(Fn&& fn) const { soil::momentumDispatch(form_, suctionOn(), s_.viscosity, fn); }
     void forces(Particles<D>& p) {
         auto& L = p.liquid;
         if (mobile_) pressureAcc_.resize(L.size());
