@@ -184,3 +184,45 @@ TEST_CASE("pore water spread: a wrong maxPoreSpacing names the entry", "[geometr
     CHECK_THROWS_WITH(soilUnderWater<2>(0.3, 8 * dp, 8 * dp, false, false, " maxPoreSpacing 2;"),
                       Catch::Matchers::Contains("maxPoreSpacing") && Catch::Matchers::Contains("needs poreWater spread"));
 }
+
+TEST_CASE("moist soil (saturation < 1): the pore water is S n rho V at p = 0, the free water unchanged",
+          "[geometry][soil]") {
+    const Real w = 8 * dp, h = 16 * dp;
+    const auto full = soilUnderWater<2>(0.4, w, h, false, false);
+    for (bool spread : {false, true})
+        for (Real n : {0.3, 0.4})
+            for (Real S : {0.2, 0.5, 0.8}) {
+                INFO((spread ? "spread" : "lattice") << ", n = " << n << ", saturation " << S);
+                std::ostringstream extra;
+                extra << " saturation " << S << ';';
+                const auto r = soilUnderWater<2>(n, w, h, false, spread, extra.str());
+                const auto& L = r.particles.liquid;
+                Real inSoil = 0, above = 0;
+                std::size_t freeCount = 0;
+                for (std::size_t k = 0; k < L.size(); ++k) {
+                    if (inBox<2>(L.x[k], w, h)) {
+                        inSoil += L.m[k];
+                        CHECK(L.rho[k] == Approx(S * n * rho0).epsilon(1e-12));  // its bulk density: m/rho is its cell
+                        CHECK(L.p[k] == 0);
+                    } else {
+                        above += L.m[k];
+                        ++freeCount;
+                        CHECK(L.rho[k] == rho0);
+                    }
+                }
+                CHECK(inSoil == Approx(S * n * rho0 * w * h).epsilon(1e-12));
+                CHECK(above == Approx(rho0 * w * h).epsilon(1e-12));
+                std::size_t fullFree = 0;
+                for (std::size_t k = 0; k < full.particles.liquid.size(); ++k) fullFree += !inBox<2>(full.particles.liquid.x[k], w, h);
+                CHECK(freeCount == fullFree);
+            }
+}
+
+TEST_CASE("moist soil: a wrong saturation names the entry and the valid range", "[geometry][soil][input]") {
+    for (const char* bad : {" saturation 0;", " saturation 1.2;", " saturation -0.5;"})
+        CHECK_THROWS_WITH(soilUnderWater<2>(0.3, 8 * dp, 8 * dp, false, false, bad),
+                          Catch::Matchers::Contains("saturation") && Catch::Matchers::Contains("(0, 1]"));
+    CHECK_THROWS_WITH(soilUnderWater<2>(0.3, 8 * dp, 8 * dp, true, false, " saturation 0.5;"),
+                      Catch::Matchers::Contains("saturation") && Catch::Matchers::Contains("hydrostatic no"));
+    CHECK_NOTHROW(soilUnderWater<2>(0.3, 8 * dp, 8 * dp, true, false, " saturation 1;"));
+}

@@ -207,6 +207,66 @@ TEST_CASE("water absorption into dry sand: the front advances, suction speeds it
     CHECK(phase.frontDepth < 0.9 * hazen.frontDepth);
 }
 
+TEST_CASE("moist sand at rest (saturation 0.5): its water stays, held by suction alone, at its own bulk density",
+          "[soil][unsaturated][physics]") {
+    // 40 mm of the paper's sand, half its pores filled (theta 0.2425, Theta 0.51),
+    // no free water: h_c = 0.415 m is ten times the layer, so suction holds the
+    // water and k_r = 0.03 leaves it K k_r ~ 2e-6 m/s to drain under gravity.
+    TempDir c("moistSand");
+    const Real n = 0.485, S = 0.5, theta = S * n, rho0 = 1000, g = 9.81, hc = 1.5e-5 / 3.84e-5 * (1 - n) / n;
+    c.write("system/fillDict", header("fillDict") + "dimension 2;\ndp 0.002;\nregions\n{\n"
+            "floor { shape box; min (0 -0.006); max (0.02 0); phase wall; mode fill; }\n"
+            "sand { shape box; min (0 0); max (0.02 0.04); phase solid; mode fill; porosity 0.485; soilDensity 2560; hydraulicConductivity 5.5e-5; }\n"
+            "water { shape box; min (0 0); max (0.02 0.04); phase liquid; mode fill; saturation 0.5; }\n}\n");
+    ControlDict cd;
+    cd.endTime = 0.1;
+    cd.writeInterval = 0.1;
+    cd.deltaT = 1e-5;
+    cd.logInterval = 100000;
+    std::string text = cd.text();
+    text.replace(text.find("liquidSph"), 9, "soilWaterSph");
+    c.write("system/controlDict", text);
+    c.write("system/sphSchemes", header("sphSchemes") + "kernel WendlandC2;\ndensityDiffusion { type Fourtakas; delta 0.1; }\n"
+                                 "viscosity { type laminarArtificial; alpha 0.02; }\npressureGradient volume;\n");
+    c.write("constant/liquidProperties", liquidProperties(rho0, 1e-3, 10));
+    c.write("constant/g", gravity(0, -g));
+    c.write("constant/domain", header("domain") + "min (0 -0.006);\nmax (0.02 0.06);\nperiodic (x);\n");
+    c.write("constant/soilProperties", header("soilProperties") + "model improved;\nadaptiveSmoothing yes;\nwaterContent { thetaR 0.045; thetaS 0.43; }\n"
+            "permeability { type vanGenuchtenMualem; psi 2.68; xi 0.5; }\nsuction { type Hazen; C 1.5e-5; D10 3.84e-5; }\n");
+    const std::string cmd = "cd '" + c.str() + "' && env " + defaultThreads() + " '" SPH_BIN_DIR "/sphFill' > log.fill 2>&1 && env " +
+                            defaultThreads() + " '" SPH_BIN_DIR "/soilWaterSph' > log 2>&1";
+    const int status = std::system(cmd.c_str());
+    const std::string log = fs::exists(c / "log") ? c.read("log") : c.read("log.fill");
+    INFO(log);
+    REQUIRE(WIFEXITED(status));
+    REQUIRE(WEXITSTATUS(status) == 0);
+    Particles<2> p;
+    readTimeFolder<2>((c / "0.1").string(), p);
+    const auto& L = p.liquid;
+    REQUIRE(L.size() == 200);
+    const auto& wc = L.extra.at("waterContent");
+    Real vMax = 0, pMin = 1e9, pMax = -1e9, worstRho = 0, worstTheta = 0, yMax = -1;
+    for (std::size_t i = 0; i < L.size(); ++i) {
+        vMax = std::max(vMax, L.v[i].norm());
+        pMin = std::min(pMin, L.p[i]);
+        pMax = std::max(pMax, L.p[i]);
+        yMax = std::max(yMax, L.x[i][1]);
+        // Away from the layer's top and floor (the kernel sums are cut there):
+        if (L.x[i][1] > 0.008 && L.x[i][1] < 0.032) {
+            worstTheta = std::max(worstTheta, std::abs(wc[i] / theta - 1));
+            worstRho = std::max(worstRho, std::abs(L.rho[i] / (rho0 * wc[i]) - 1));  // n rho0 at the start was twice it
+        }
+    }
+    INFO("max speed " << vMax << " m/s, p in [" << pMin << ", " << pMax << "] Pa, rho/(rho0 theta) off by " << worstRho
+                      << ", theta/(S n) off by " << worstTheta);
+    CHECK(vMax < 1e-3);
+    CHECK(yMax < 0.04);                           // no water climbed out of the sand
+    CHECK(pMax <= 0);                             // no EOS pressure in half-filled pores
+    CHECK(pMin >= -1.02 * rho0 * g * hc);         // and no tension beyond the dry sand's suction
+    CHECK(worstTheta < 0.02);
+    CHECK(worstRho < 0.05);  // 0.032 measured after 0.1 s (the continuity density's drift); the saturated start's n rho0 is 1.0 off
+}
+
 TEST_CASE("soilWaterSph: the neighbour-list skin does not change the result", "[soil][unsaturated]") {
     // Periodic slice (wraps force rebuilds), adaptive h (the default), suction: the
     // list kept for several steps gives the same bytes as one rebuilt every step.

@@ -58,6 +58,14 @@ RegionSpec readRegion(const Dictionary& r, const std::string& name, int dim) {
         if (!(s.maxPoreSpacing >= 1 && s.maxPoreSpacing <= 10))
             r.fail("maxPoreSpacing", "must be in [1, 10] (a multiple of dp; 1 gives the soil's lattice)");
     }
+    if (r.found("saturation")) {
+        if (s.phase != Phase::liquid) r.fail("saturation", "is only for liquid regions (the share of a soil's pores the water fills)");
+        s.saturation = r.get<double>("saturation");
+        if (!(s.saturation > 0 && s.saturation <= 1))
+            r.fail("saturation", "must be in (0, 1] (1: saturated; below 1 a moist soil, which needs waterContent and suction in constant/soilProperties)");
+        if (s.saturation < 1 && s.hydrostatic)
+            r.fail("saturation", "a moist soil's water is held by suction, not under a hydrostatic pressure: give hydrostatic no (or saturation 1)");
+    }
     if (r.found("jitter")) {
         if (s.phase == Phase::wall) r.fail("jitter", "is only for liquid and solid regions (walls stay on their lattice)");
         s.jitter = r.get<double>("jitter");

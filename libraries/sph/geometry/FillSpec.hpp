@@ -31,6 +31,10 @@ struct RegionSpec {
     // below n = maxPoreSpacing^-D its particles are lighter (mass n rho spacing^D).
     // A coarser pore lattice lets the free water sink into its gaps (issue 12).
     Real maxPoreSpacing = 2;
+    // liquid only, where it shares points with soil: the share of the pores it
+    // fills (1: saturated). Below 1 the soil is moist: the pore water is
+    // saturation n rho of the region's volume and starts at p = 0, held by suction.
+    Real saturation = 1;
     // a random displacement of up to jitter*dp per component (liquid and solid),
     // so that a lattice's perfect symmetry does not persist as an artificial state
     Real jitter = 0;

@@ -268,21 +268,23 @@ FillResult<D> fillRegions(const FillSpec& spec, const FillEnvironment<D>& env) {
         if (q.alive) ++out.regions[q.region].final;
 
     // Liquid in soil: bulk density n rho_free, so that the EOS, fed the intrinsic
-    // density rho/n (MODEL.md §4), gives the free water's pressure, kept as is.
+    // density rho/n (MODEL.md §4), gives the free water's pressure, kept as is;
+    // n S rho_free in a moist region (saturation S < 1), which starts at p = 0.
     std::map<std::pair<int, int>, std::vector<std::size_t>> poreSets;  // (liquid region, soil region) -> points
     for (std::size_t i = 0; i < pts.size(); ++i) {
         auto& q = pts[i];
         if (!q.alive || spec.regions[q.region].phase != Phase::liquid) continue;
         const std::size_t s = slot(at.at(q.key), Phase::solid);
         if (s == none || !pts[s].alive) continue;
-        q.rho *= spec.regions[pts[s].region].soil.porosity;
+        q.rho *= spec.regions[pts[s].region].soil.porosity * spec.regions[q.region].saturation;
         ++out.regions[q.region].inSoil;
         if (spec.regions[q.region].spreadPoreWater) poreSets[{q.region, pts[s].region}].push_back(i);
     }
     for (const auto& [regions, set] : poreSets) {
         const std::size_t before = pts.size();
         const RegionSpec& liquid = spec.regions[regions.first];
-        PoreState<D> state{env.eos.get(), Vec<D>::Zero(), 0, spec.regions[regions.second].soil.porosity,
+        // A moist region spreads its water over the pores it fills: n S of the volume.
+        PoreState<D> state{env.eos.get(), Vec<D>::Zero(), 0, spec.regions[regions.second].soil.porosity * liquid.saturation,
                            spec.regions[regions.first].maxPoreSpacing};
         if (liquid.hydrostatic) {
             state.up = -*env.g / env.g->norm();

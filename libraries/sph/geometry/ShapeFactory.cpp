@@ -15,7 +15,7 @@ std::vector<std::string> shapeNames() { return ShapeSelection<2>::names(); }
 
 const std::vector<std::string>& commonRegionKeys() {
     static const std::vector<std::string> keys = [] {
-        std::vector<std::string> k{"shape", "phase", "mode", "keep", "velocity", "density", "hydrostatic", "poreWater", "maxPoreSpacing", "jitter", "jitterSeed", "fields"};
+        std::vector<std::string> k{"shape", "phase", "mode", "keep", "velocity", "density", "hydrostatic", "poreWater", "maxPoreSpacing", "saturation", "jitter", "jitterSeed", "fields"};
         k.insert(k.end(), soilKeys().begin(), soilKeys().end());  // checked against the phase in FillSpec.cpp
         return k;
     }();

@@ -15,6 +15,13 @@ namespace sph::soil {
 // Porosity below which a liquid particle is in the soil (above: free liquid).
 constexpr Real soilPorosityLimit = 0.95;
 
+// Whether liquid particle i's pores are only partly filled (theta < thetaS
+// in the soil): its water carries no EOS pressure, only the suction.
+template <int D>
+bool partlyFilled(const LiquidWork<D>& w, std::size_t i, Real thetaS) {
+    return w.porosity[i] < soilPorosityLimit && w.theta[i] < thetaS;
+}
+
 // Saturated (no retention law): p = EOS(rho/nEff).
 template <int D>
 void saturatedPressures(ParticleSet<D>& L, const LiquidWork<D>& w, const EquationOfState& eos) {
@@ -28,7 +35,7 @@ void saturatedPressures(ParticleSet<D>& L, const LiquidWork<D>& w, const Equatio
 //   rho0 theta/nEff: the continuity density, with its diffusion, does not
 //   follow liquid spreading slowly into dry pores (theta 0.33 behind a front
 //   at n = 0.485 when it was used);
-// - where theta < thetaS the pores are partly empty: the water there carries
+// - where the pores are partly empty (partlyFilled): the water there carries
 //   no EOS tension (no clumping at a front), only the suction;
 // - the liquid's pressure is then p_EOS - S.
 // - summation (liquidDensity summation, saturated seepage): the bulk density
@@ -48,7 +55,7 @@ void partlySaturatedPressures(ParticleSet<D>& L, const LiquidWork<D>& w, const E
         }
         eos.pressures(rhoI + b, nullptr, L.p.data() + b, std::size_t(e - b));
         for (long i = b; i < e; ++i) {
-            if (w.porosity[i] < soilPorosityLimit && w.theta[i] < thetaS) L.p[i] = std::max(L.p[i], Real(0));
+            if (partlyFilled(w, std::size_t(i), thetaS)) L.p[i] = std::max(L.p[i], Real(0));
             L.p[i] -= suction[i];
         }
     });

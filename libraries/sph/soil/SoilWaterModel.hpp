@@ -94,7 +94,7 @@ public:
             // (Only with modification 1: the 'previous' model keeps the file's bulk
             // densities, whose EOS tension is what packs its liquid into the soil.)
             if (sp_.porosityCorrection) {
-                lp_.eos->densities(L.p.data(), w_.nEff.data(), L.rho.data(), L.size());
+                startDensities(L);
                 // An adaptive h follows the density, and the porosity field the h:
                 // until they agree, the first step's h (from these densities) gave
                 // another field than the one they were set from, and the liquid at
@@ -356,6 +356,20 @@ private:
         exchange_.gatherSoilSide();
     }
 
+    // The start's bulk densities: the field's n rho(p) for the file's pressure.
+    // Pores that are only partly filled (soil::partlyFilled; a moist
+    // fill: `saturation` below 1) carry no EOS pressure (pressures()): their
+    // bulk density is their water content's, rho0 theta, so that m/rho is each
+    // particle's share of the space (n rho0 made the moist water's volumes and
+    // h those of a saturated soil's).
+    void startDensities(ParticleSet<D>& L) {
+        lp_.eos->densities(L.p.data(), w_.nEff.data(), L.rho.data(), L.size());
+        if (!unsaturated()) return;
+        const Real thetaS = sp_.unsaturated.retention.thetaS;
+        for (std::size_t i = 0; i < L.size(); ++i)
+            if (soil::partlyFilled(w_, i, thetaS)) L.rho[i] = lp_.rho0 * w_.theta[i];
+    }
+
     // Densities from the file's pressures and h from the densities, in turn,
     // until h moves by less than 1e-9 of itself (a few rounds; at most 50).
     void consistentStart(Particles<D>& p) {
@@ -363,7 +377,7 @@ private:
         for (int round = 0; round < 50; ++round) {
             const std::vector<Real> h = w_.h;
             neighbourhood(p, 0, false);
-            lp_.eos->densities(L.p.data(), w_.nEff.data(), L.rho.data(), L.size());
+            startDensities(L);
             Real moved = 0;
             for (std::size_t i = 0; i < L.size(); ++i) moved = std::max(moved, std::abs(w_.h[i] - h[i]) / h[i]);
             if (moved < 1e-9) return;
