@@ -136,13 +136,15 @@ def read_particles(path):
     if "format      binary" in header:
         sys.exit("set writeFormat ascii for this check")
     fields = re.search(r"fields\s*\(([^)]*)\)", header).group(1).split()
+    dim = re.search(r"\bdimension\s+([23])\s*;", header)
+    dim = int(dim.group(1)) if dim else 2  # a vector's components (DIMENSION=3 ./Allrun)
     table = np.loadtxt(data.splitlines())
     k = 0
     for f in fields:
         name, kind = f.split(":")
         if name == "position":
-            return table[:, k:k + 2]
-        k += 2 if kind == "vector" else 1
+            return table[:, k:k + dim]
+        k += dim if kind == "vector" else 1
     sys.exit(f"{path} has no positions")
 
 
