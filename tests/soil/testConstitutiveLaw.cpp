@@ -1,7 +1,7 @@
 // Soil constitutive laws at a material point: elastic K0 = nu/(1 - nu) under
 // oedometric strain, Drucker-Prager's return onto the yield surface with the
-// dilatancy it is given, the apex and tension cut-off, the Jaumann rate's
-// rotation, and the input errors.
+// dilatancy it is given, the apex and tension cut-off, mu(I)'s rate-dependent
+// friction, the Jaumann rate's rotation, and the input errors.
 #include "sph/dictionary/Dictionary.hpp"
 #include "sph/dictionary/InputError.hpp"
 #include "sph/soil/ConstitutiveLaw.hpp"
@@ -161,6 +161,31 @@ TEST_CASE("Drucker-Prager: pulled apart, the stress goes to the apex and the ten
     CHECK(I1(drive(*capped, Tensor::Zero(), Tensor::Identity(), 50, 1e-4, st3)) / 3 == Approx(1e3).epsilon(1e-12));
 }
 
+TEST_CASE("mu(I): sheared to steady flow, sqrt(J2)/p is mu(I) at the flow's inertial number", "[soil][constitutive]") {
+    // Glass beads (Jop, Forterre & Pouliquen 2006): mu_s 0.38, mu_2 0.64, I0 0.279.
+    const Real muS = 0.38, mu2 = 0.64, I0 = 0.279, d = 1e-3, rhoS = 2500, p = 5e3;
+    const auto l = law("type muI; E 1e7; nu 0.3; muS 0.38; mu2 0.64; I0 0.279; grainDiameter 1e-3; grainDensity 2500;");
+    // Simple shear at rate gamma_dot (D_xy = gamma_dot/2): I = gamma_dot d / sqrt(p/rho_s).
+    for (Real I : {0.0, 0.01, I0, 10 * I0}) {
+        INFO("I = " << I);
+        const Real gammaDot = std::max(I * std::sqrt(p / rhoS) / d, Real(1e-3));  // the static case at I = 7e-7
+        const Real Iflow = gammaDot * d / std::sqrt(p / rhoS);
+        Tensor eps = Tensor::Zero();
+        eps(0, 1) = eps(1, 0) = gammaDot / 2;
+        SoilPointState st;
+        const Real dt = 1e-3 / gammaDot;  // shear strain steps of 1e-3, 5 in all
+        const Tensor s = drive(*l, isotropic(-p), eps, 5000, dt, st);
+        REQUIRE(st.plasticStrain > 0);
+        CHECK(I1(s) / 3 == Approx(-p).epsilon(1e-12));  // incompressible flow: the pressure stays
+        const Real expected = muS + (mu2 - muS) * Iflow / (I0 + Iflow);
+        CHECK(sqrtJ2(s) / p == Approx(expected).epsilon(1e-6));
+    }
+    // Pulled apart, it carries nothing.
+    SoilPointState st;
+    const Tensor s = drive(*l, isotropic(-1e3), Tensor::Identity(), 100, 1e-4, st);
+    CHECK(s.norm() == 0);
+}
+
 TEST_CASE("constitutive laws: the Jaumann rate turns a stress with the material and keeps its invariants", "[soil][constitutive]") {
     const auto l = law("type linearElastic; E 1e7; nu 0.3;");
     Tensor s = Tensor::Zero();
@@ -189,4 +214,6 @@ TEST_CASE("constitutive laws: bad entries name the keyword", "[soil][constitutiv
     CHECK_THAT(err("type DruckerPrager; E 1e7; nu 0.3; phi 30; c 5e3; tensileStrength 1e9;"), Contains("apex"));
     CHECK_THAT(err("type DruckerPrager; E 1e7; nu 0.3; phi 30; c 0; match outer;"), Contains("planeStrain"));
     CHECK_THAT(err("type linearElastic; E 1e7; nu 0.3; phi 30;"), Contains("phi"));
+    CHECK_THAT(err("type muI; E 1e7; nu 0.3; muS 0.5; mu2 0.4; I0 0.3; grainDiameter 1e-3; grainDensity 2500;"), Contains("mu2") && Contains("muS"));
+    CHECK_THAT(err("type muI; E 1e7; nu 0.3; muS 0.38; mu2 0.64; I0 0.279; grainDensity 2500;"), Contains("grainDiameter"));
 }
