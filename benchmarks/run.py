@@ -191,6 +191,10 @@ def main(full, reps):
     # a dam break of about its soil and liquid particle count (4,480; 5,000 here).
     soilMixer = prepare("paddleMixer2D", os.path.join(ROOT, "tutorials/soilMixer/paddleMixer2D"),
                         [("system/controlDict", "endTime", "0.3"), ("system/controlDict", "writeInterval", "0.3")])
+    # The same mixer without the soil's wall contact (soil and pore water): what the contact costs.
+    soilMixerNoContact = prepare("paddleMixer2DNoContact", os.path.join(ROOT, "tutorials/soilMixer/paddleMixer2D"),
+                                 [("system/controlDict", "endTime", "0.3"), ("system/controlDict", "writeInterval", "0.3"),
+                                  ("constant/soilProperties", "mobileSoil/wallContact", "0")])
     mixerCount = prepare("damBreakMixerCount", os.path.join(ROOT, "benchmarks/cases/damBreakReference"),
                          [("system/fillDict", "dp", "0.02"), ("system/controlDict", "endTime", "0.1"),
                           ("system/controlDict", "writeInterval", "0.1")])
@@ -198,7 +202,8 @@ def main(full, reps):
             "fixed skeleton": lambda: solve(withSoil, 2, "soilWaterSph"), "no soil": lambda: solve(noSoil, 2, "soilWaterSph"),
             "moving skeleton": lambda: solve(mobile, 2, "soilWaterSph"),
             "stirred tank": lambda: solve(mixer, 2), "dam break same count": lambda: solve(same, 2),
-            "soil mixer": lambda: solve(soilMixer, 2, "soilWaterSph"), "dam break mixer count": lambda: solve(mixerCount, 2)}
+            "soil mixer": lambda: solve(soilMixer, 2, "soilWaterSph"), "dam break mixer count": lambda: solve(mixerCount, 2),
+            "soil mixer no contact": lambda: solve(soilMixerNoContact, 2, "soilWaterSph")}
     groups.update(interleaved(runs, reps))
     rows += [("damBreakReference 2D in soilWaterSph", 2, 2, "soilWaterSph liquid"),
              ("saturated soil layer (fixed skeleton)", 2, 2, "fixed skeleton"), ("same liquid without soil", 2, 2, "no soil"),
@@ -206,7 +211,8 @@ def main(full, reps):
              ("stirred tank 2D (rotating paddle)", 2, 2, "stirred tank"),
              ("dam break 2D, the stirred tank's particle count", 2, 2, "dam break same count"),
              ("paddle mixer 2D (moving soil and water, two shafts)", 2, 2, "soil mixer"),
-             ("dam break 2D, the soil mixer's particle count", 2, 2, "dam break mixer count")]
+             ("dam break 2D, the soil mixer's particle count", 2, 2, "dam break mixer count"),
+             ("paddle mixer 2D without the soil's wall contact", 2, 2, "soil mixer no contact")]
     table = [dict(benchmark=b, dim=d, threads=t, runs=len(groups[k]), **median_run(groups[k])) for b, d, t, k in rows]
     if full:
         case = prepare("damBreakReferenceFull", os.path.join(ROOT, "benchmarks/cases/damBreakReference"), [])
@@ -235,6 +241,8 @@ def ratios(g):
                 "about the same particle count (soil and liquid counted)",
                 paired(g["soil mixer"], g["dam break mixer count"],
                        lambda a, b: a["integrated_steps_per_s"] / b["integrated_steps_per_s"]), "pct", "at least", 0.70))
+    out.append(("Soil mixer: the soil's wall contact (soil and pore water) takes {} the time per step of the same mixer without it",
+                paired(g["soil mixer"], g["soil mixer no contact"], lambda a, b: per_step(a) / per_step(b)), "times", None, None))
     out.append(("2 threads / 1 thread (2D dam break): {}", paired(g["2D 2"], g["2D 1"], pss), "times", "at least", 1.8))
     cost = lambda r: r["compute_s"] / (r["steps"] * r["particles"])
     for n in ("1e5", "1e6"):
