@@ -52,7 +52,7 @@ TEST_CASE("each family lists its built-in types, each once", "[core][selection]"
     CHECK(EquationOfStateSelection::names() == std::vector<std::string>{"linear", "tait"});
     CHECK(WallMotionSelection<2>::names() == std::vector<std::string>{"fixed", "multiMotion", "rotating", "translating"});
     CHECK(WallMotionSelection<3>::names() == WallMotionSelection<2>::names());
-    CHECK(ConstitutiveLawSelection::names() == std::vector<std::string>{"DruckerPrager", "linearElastic"});
+    CHECK(ConstitutiveLawSelection::names() == std::vector<std::string>{"DruckerPrager", "linearElastic", "muI"});
     CHECK(runTimeSelectionDuplicates().empty());
 }
 
