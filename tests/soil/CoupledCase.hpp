@@ -61,9 +61,8 @@ inline void writeCoupledCase(const TempDir& c, const CoupledCase& k) {
     cd.writeInterval = k.writeInterval > 0 ? k.writeInterval : k.endTime;
     cd.logInterval = 100000;
     if (!k.functions.empty()) cd.extra = "functions { " + k.functions + " }\n";
-    std::string text = cd.text();
-    text.replace(text.find("liquidSph"), 9, "soilWaterSph");
-    c.write("system/controlDict", text);
+    cd.application = "soilWaterSph";
+    c.write("system/controlDict", cd.text());
     c.write("system/sphSchemes", header("sphSchemes") + "kernel WendlandC2;\nsmoothingLength 1.5;\ndensityMethod continuity;\n"
                                      "densityDiffusion { type Fourtakas; delta 0.1; }\nviscosity { type laminarArtificial; alpha 0.02; }\n" + k.schemes);
     c.write("constant/g", k.threeD ? header("g") + "dimensions [0 1 -2 0 0 0 0];\nvalue (0 0 " + std::to_string(-g0) + ");\n" : gravity(0, -g0));

@@ -72,9 +72,8 @@ TEST_CASE("conductivity law: the solver's drag rate reads K(n)", "[soil][conduct
     ControlDict cd;
     cd.endTime = 1e-4;
     cd.writeInterval = 1e-4;
-    std::string text = cd.text();
-    text.replace(text.find("liquidSph"), 9, "soilWaterSph");
-    c.write("system/controlDict", text);
+    cd.application = "soilWaterSph";
+    c.write("system/controlDict", cd.text());
     c.write("system/sphSchemes", header("sphSchemes") + "kernel WendlandC2;\nsmoothingLength 1.5;\ndensityMethod continuity;\n");
     c.write("constant/g", gravity(0, -9.81));
     c.write("constant/liquidProperties", liquidProperties(1000, 1e-3, 20));

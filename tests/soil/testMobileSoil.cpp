@@ -47,9 +47,8 @@ void writeLayerCase(const TempDir& c, const LayerCase& k) {
     cd.writeInterval = k.writeInterval > 0 ? k.writeInterval : k.endTime;
     cd.logInterval = 100000;
     cd.startFrom = k.startFrom;
-    std::string text = cd.text();
-    text.replace(text.find("liquidSph"), 9, "soilWaterSph");
-    c.write("system/controlDict", text);
+    cd.application = "soilWaterSph";
+    c.write("system/controlDict", cd.text());
     c.write("system/sphSchemes", header("sphSchemes") + "kernel WendlandC2;\nsmoothingLength 1.5;\n");
     const Real a = k.gravityAngle * M_PI / 180;
     c.write("constant/g", gravity(g0 * std::sin(a), -g0 * std::cos(a)));
@@ -282,9 +281,8 @@ TEST_CASE("mobile soil: a paddle turning close to the trough does not push the s
     cd.writeInterval = 0.1;
     cd.logInterval = 100000;
     cd.writeFormat = "binary";
-    std::string text = cd.text();
-    text.replace(text.find("liquidSph"), 9, "soilWaterSph");
-    c.write("system/controlDict", text);
+    cd.application = "soilWaterSph";
+    c.write("system/controlDict", cd.text());
     c.write("system/sphSchemes", header("sphSchemes") + "kernel WendlandC2;\nsmoothingLength 1.5;\n");
     c.write("constant/g", gravity(0, -g0));
     c.write("constant/domain", header("domain") + "min (-0.03 -0.03);\nmax (0.23 0.23);\n");

@@ -77,9 +77,8 @@ void writeSoilWaterControlDict(const TempDir& c, Real endTime, Real writeInterva
     ControlDict cd;
     cd.endTime = endTime;
     cd.writeInterval = writeInterval > 0 ? writeInterval : endTime;
-    std::string text = cd.text();
-    text.replace(text.find("liquidSph"), 9, "soilWaterSph");
-    c.write("system/controlDict", text);
+    cd.application = "soilWaterSph";
+    c.write("system/controlDict", cd.text());
 }
 
 }  // namespace

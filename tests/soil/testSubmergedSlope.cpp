@@ -36,9 +36,8 @@ void writeTankCase(const TempDir& c, Real spacing, Real tank, const std::string&
     cd.endTime = endTime;
     cd.writeInterval = writeInterval;
     cd.logInterval = 100000;
-    std::string text = cd.text();
-    text.replace(text.find("liquidSph"), 9, "soilWaterSph");
-    c.write("system/controlDict", text);
+    cd.application = "soilWaterSph";
+    c.write("system/controlDict", cd.text());
     c.write("system/sphSchemes", header("sphSchemes") + "kernel WendlandC2;\nsmoothingLength 1.5;\ndensityMethod continuity;\n"
                                      "densityDiffusion { type Fourtakas; delta 0.1; }\nviscosity { type laminarArtificial; alpha 0.02; }\n");
     c.write("constant/g", gravity(0, -9.81));

@@ -124,6 +124,19 @@ TEST_CASE("unsaturated soil input errors name the line and the choices", "[soil]
 
 namespace {
 
+// The partly saturated cases' schemes: suction needs the volume form.
+void writeSuctionSchemes(const TempDir& c, const std::string& extra = "") {
+    c.write("system/sphSchemes", header("sphSchemes") + "kernel WendlandC2;\ndensityDiffusion { type Fourtakas; delta 0.1; }\n"
+                                 "viscosity { type laminarArtificial; alpha 0.02; }\npressureGradient volume;\n" + extra);
+}
+
+// sphFill, then soilWaterSph, in case c (logs log.fill and log): the system() status.
+int fillAndSolve(const TempDir& c) {
+    const std::string cmd = "cd '" + c.str() + "' && env " + defaultThreads() + " '" SPH_BIN_DIR "/sphFill' > log.fill 2>&1 && env " +
+                            defaultThreads() + " '" SPH_BIN_DIR "/soilWaterSph' > log 2>&1";
+    return std::system(cmd.c_str());
+}
+
 struct AbsorptionResult {
     int exitCode = -1;
     Real frontDepth = 0;   // soil surface - lowest liquid edge
@@ -148,20 +161,16 @@ AbsorptionResult absorption(const std::string& permeability, const std::string& 
     cd.writeInterval = endTime;
     cd.deltaT = 1e-5;
     cd.logInterval = 100000;
-    std::string text = cd.text();
-    text.replace(text.find("liquidSph"), 9, "soilWaterSph");
-    c.write("system/controlDict", text);
-    c.write("system/sphSchemes", header("sphSchemes") + "kernel WendlandC2;\ndensityDiffusion { type Fourtakas; delta 0.1; }\n"
-                                 "viscosity { type laminarArtificial; alpha 0.02; }\npressureGradient volume;\n" + extraSchemes);
+    cd.application = "soilWaterSph";
+    c.write("system/controlDict", cd.text());
+    writeSuctionSchemes(c, extraSchemes);
     c.write("constant/liquidProperties", liquidProperties(1000, 1e-3, 10));
     c.write("constant/g", gravity(0, -9.81));
     c.write("constant/domain", header("domain") + "min (0 -0.006);\nmax (0.02 0.1);\nperiodic (x);\n");
     c.write("constant/soilProperties", header("soilProperties") + "model improved;\nwaterContent { thetaR 0.045; thetaS 0.43; }\n"
             "permeability { type " + permeability + "; psi 2.68; xi 0.5; }\nsuction { type " + suction + "; C 1.5e-5; D10 3.84e-5; }\n");
     AbsorptionResult r;
-    const std::string cmd = "cd '" + c.str() + "' && env " + defaultThreads() + " '" SPH_BIN_DIR "/sphFill' > log.fill 2>&1 && env " +
-                            defaultThreads() + " '" SPH_BIN_DIR "/soilWaterSph' > log 2>&1";
-    const int status = std::system(cmd.c_str());
+    const int status = fillAndSolve(c);
     r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     r.log = fs::exists(c / "log") ? c.read("log") : c.read("log.fill");
     if (r.exitCode != 0) return r;
@@ -223,19 +232,15 @@ TEST_CASE("moist sand at rest (saturation 0.5): its water stays, held by suction
     cd.writeInterval = 0.1;
     cd.deltaT = 1e-5;
     cd.logInterval = 100000;
-    std::string text = cd.text();
-    text.replace(text.find("liquidSph"), 9, "soilWaterSph");
-    c.write("system/controlDict", text);
-    c.write("system/sphSchemes", header("sphSchemes") + "kernel WendlandC2;\ndensityDiffusion { type Fourtakas; delta 0.1; }\n"
-                                 "viscosity { type laminarArtificial; alpha 0.02; }\npressureGradient volume;\n");
+    cd.application = "soilWaterSph";
+    c.write("system/controlDict", cd.text());
+    writeSuctionSchemes(c);
     c.write("constant/liquidProperties", liquidProperties(rho0, 1e-3, 10));
     c.write("constant/g", gravity(0, -g));
     c.write("constant/domain", header("domain") + "min (0 -0.006);\nmax (0.02 0.06);\nperiodic (x);\n");
     c.write("constant/soilProperties", header("soilProperties") + "model improved;\nadaptiveSmoothing yes;\nwaterContent { thetaR 0.045; thetaS 0.43; }\n"
             "permeability { type vanGenuchtenMualem; psi 2.68; xi 0.5; }\nsuction { type Hazen; C 1.5e-5; D10 3.84e-5; }\n");
-    const std::string cmd = "cd '" + c.str() + "' && env " + defaultThreads() + " '" SPH_BIN_DIR "/sphFill' > log.fill 2>&1 && env " +
-                            defaultThreads() + " '" SPH_BIN_DIR "/soilWaterSph' > log 2>&1";
-    const int status = std::system(cmd.c_str());
+    const int status = fillAndSolve(c);
     const std::string log = fs::exists(c / "log") ? c.read("log") : c.read("log.fill");
     INFO(log);
     REQUIRE(WIFEXITED(status));
@@ -302,11 +307,9 @@ void writeFallingHead(const TempDir& c, Real n, Real endTime, Real c0, Real belo
     cd.deltaT = 1e-5;
     cd.logInterval = 100000;
     cd.extra = "functions { standpipe { type waterLevel; min (0 0.04); max (0.02 0.16); writeControl runTime; writeInterval 0.005; } }\n";
-    std::string text = cd.text();
-    text.replace(text.find("liquidSph"), 9, "soilWaterSph");
-    c.write("system/controlDict", text);
-    c.write("system/sphSchemes", header("sphSchemes") + "kernel WendlandC2;\ndensityDiffusion { type Fourtakas; delta 0.1; }\n"
-                                 "viscosity { type laminarArtificial; alpha 0.02; }\npressureGradient volume;\n");
+    cd.application = "soilWaterSph";
+    c.write("system/controlDict", cd.text());
+    writeSuctionSchemes(c);
     c.write("constant/liquidProperties", liquidProperties(1000, 1e-3, c0));
     c.write("constant/g", gravity(0, -9.81));
     c.write("constant/domain", header("domain") + domain);

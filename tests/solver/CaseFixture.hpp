@@ -89,6 +89,7 @@ inline std::string header(const std::string& object) {
 }
 
 struct ControlDict {
+    std::string application = "liquidSph";
     std::string startFrom = "latestTime";
     double startTime = 0;
     double endTime = 0.05;
@@ -104,7 +105,7 @@ struct ControlDict {
     std::string text() const {
         std::ostringstream o;
         o.precision(17);
-        o << header("controlDict") << "application liquidSph;\nstartFrom " << startFrom << ";\nstartTime " << startTime
+        o << header("controlDict") << "application " << application << ";\nstartFrom " << startFrom << ";\nstartTime " << startTime
           << ";\nendTime " << endTime << ";\ndeltaT " << deltaT << ";\nadjustTimeStep " << (adjustTimeStep ? "yes" : "no")
           << ";\nmaxCo " << maxCo << ";\nwriteControl " << writeControl << ";\nwriteInterval " << writeInterval
           << ";\nwriteFormat " << writeFormat << ";\nlogInterval " << logInterval << ";\n" << extra;
