@@ -34,36 +34,83 @@ Its error is over B q, the pore pressure the load would raise undrained.
 For each resolution H/dp given on the command line (cases dp<N>, and load<N> where it was run), from the
 probes' pressures (excess: minus rho_w g times the depth below the initial
 water surface): the error at T = 0.05, 0.2, 0.5 and 1 (the largest over the
-probes, over u0 at the floor), the largest over T >= 0.05 (t >= 0.024 s) up
-to t = 0.48 s at each probe, c_v from the decay of the deepest probe
-over 0.2 <= t <= 0.48 s (its first mode) against the same fit of the series,
+probes, over u0 at the floor), the largest over T >= 0.05 up to the run's
+end (0.48 s, T = 1.02 in the tutorial) at each probe, c_v from the decay of
+the deepest probe over the last 7/12 of the run (0.2-0.48 s; its first mode)
+against the same fit of the series,
 and the settlement of the soil surface (the top row's mean height in the
-time folders) as U against the series'. Writes consolidation.png; exits 1
+time folders) as U against the series'. The material, the layer, the probes
+and the end time are read from the case dp<N> (sphDictionary), so a case
+changed by hand is checked against its own series. Writes consolidation.png; exits 1
 when a target is missed at the finest resolution: error within 5 % of u0(H)
 (of B q under the load) for T >= 0.05, c_v within 10 %.
 """
 import glob
 import os
 import re
+import subprocess
 import sys
 
 import numpy as np
 
-# The case's parameters (system/fillDict, constant/*).
+# The case's parameters, read from its dictionaries by configure(): the
+# tutorial's values until then.
 E, NU, N, K = 1e5, 0.3, 0.4, 4e-4
 RHO_S, RHO_W, G, C0 = 2650.0, 1000.0, 9.81, 40.0
 H, WATER_TOP = 0.05, 0.07
 PROBE_Y = [0.0375, 0.025, 0.0125, 0.002]
+END_TIME = 0.48
 ERR_TARGET, CV_TARGET = 0.05, 0.10
 T_FROM = 0.05  # the error is judged from this T on
 
-E_OED = E * (1 - NU) / ((1 + NU) * (1 - 2 * NU))
-MV = 1 / E_OED
-STORAGE = MV + N / (RHO_W * C0 ** 2)
-B = MV / STORAGE
-CV = K / (RHO_W * G * STORAGE)
-GAMMA_B = (1 - N) * (RHO_S - RHO_W) * G
-U0 = B * GAMMA_B * H  # at the floor
+
+def derived():
+    """The quantities of the series from the case's parameters."""
+    global E_OED, MV, STORAGE, B, CV, GAMMA_B, U0
+    E_OED = E * (1 - NU) / ((1 + NU) * (1 - 2 * NU))
+    MV = 1 / E_OED
+    STORAGE = MV + N / (RHO_W * C0 ** 2)
+    B = MV / STORAGE
+    CV = K / (RHO_W * G * STORAGE)
+    GAMMA_B = (1 - N) * (RHO_S - RHO_W) * G
+    U0 = B * GAMMA_B * H  # at the floor
+
+
+derived()
+
+
+def entry(case, path, key):
+    """One entry of a case's dictionary, through sphDictionary (on PATH from RunFunctions)."""
+    r = subprocess.run(["sphDictionary", os.path.join(case, path), "-entry", key, "-value"], capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"cannot read {key} from {case}/{path}: {r.stderr.strip() or r.stdout.strip()}")
+    return r.stdout.strip()
+
+
+def numbers(text):
+    return [float(v) for v in re.findall(r"[-+]?[0-9.]+(?:[eE][-+]?[0-9]+)?", text)]
+
+
+def configure(case):
+    """The material, the layer, the probes and the run's end from the case, so
+    that a case changed by hand (another E, K or depth) is checked against its
+    own series, not the tutorial's."""
+    global E, NU, N, K, RHO_S, RHO_W, G, C0, H, WATER_TOP, PROBE_Y, END_TIME
+    E = float(entry(case, "constant/soilProperties", "constitutiveLaw/E"))
+    NU = float(entry(case, "constant/soilProperties", "constitutiveLaw/nu"))
+    N = float(entry(case, "system/fillDict", "regions/soil/porosity"))
+    K = float(entry(case, "system/fillDict", "regions/soil/hydraulicConductivity"))
+    RHO_S = float(entry(case, "system/fillDict", "regions/soil/soilDensity"))
+    RHO_W = float(entry(case, "constant/liquidProperties", "rho0"))
+    C0 = float(entry(case, "constant/liquidProperties", "c0"))
+    G = float(np.linalg.norm(numbers(entry(case, "constant/g", "value"))))
+    H = numbers(entry(case, "system/fillDict", "regions/soil/max"))[1]
+    WATER_TOP = numbers(entry(case, "system/fillDict", "regions/water/max"))[1]
+    dim = int(float(entry(case, "system/fillDict", "dimension")))
+    pts = numbers(entry(case, "system/controlDict", "functions/porePressure/probeLocations"))
+    PROBE_Y = pts[1::dim]
+    END_TIME = float(entry(case, "system/controlDict", "endTime"))
+    derived()
 
 
 def terzaghi(zeta, t, modes=200):
@@ -175,7 +222,7 @@ def probes(case):
 
 def decay_cv(t, u):
     """c_v from the first mode's decay, ln u = a - (pi^2 c_v/(4 H^2)) t."""
-    m = (t >= 0.2) & (t <= 0.48) & (u > 0)
+    m = (t >= END_TIME * 5 / 12) & (t <= END_TIME) & (u > 0)  # 0.2-0.48 s for the tutorial's T = 1.02
     rate = -np.polyfit(t[m], np.log(u[m]), 1)[0]
     return rate * 4 * H ** 2 / np.pi ** 2
 
@@ -199,7 +246,7 @@ def evaluate(n, p):
     for T in (0.05, 0.2, 0.5, 1.0):
         i = int(np.argmin(np.abs(CV * t / H ** 2 - T)))
         at.append(max(abs(u[i, k] - p["u"](H - y, t[i])) for k, y in enumerate(PROBE_Y)) / p["scale"])
-    w = (CV * t / H ** 2 >= T_FROM - 1e-9) & (t <= 0.48)
+    w = (CV * t / H ** 2 >= T_FROM - 1e-9) & (t <= END_TIME)
     errs = [np.max(np.abs(u[w, k] - p["u"](H - y, t[w]))) / p["scale"] for k, y in enumerate(PROBE_Y)]
     cv_err = decay_cv(t, u[:, -1]) / decay_cv(t, p["u"](H - PROBE_Y[-1], t)) - 1
     ts, Us = settlement(p["case"], H / n, p["s_inf"], p["at_start"])
@@ -212,15 +259,16 @@ def evaluate(n, p):
     return dict(t=t, u=u, errs=errs, cv=cv_err, ts=ts, Us=Us)
 
 
-HEADER = (f"# H/dp  max over the probes of |u - u_Terzaghi|/%s at T = 0.05 / 0.2 / 0.5 / 1  |  max over {T_FROM} <= T, t <= 0.48 s "
+HEADER = ("# H/dp  max over the probes of |u - u_Terzaghi|/{scale} at T = 0.05 / 0.2 / 0.5 / 1  |  max over {T_FROM} <= T, t <= {END_TIME:g} s "
           "at each probe depth [m]  |  c_v(sim)/c_v(series fit) - 1  |  max |U - U_Terzaghi| of the settlement")
 
 
 def main(resolutions):
-    print("# One-dimensional consolidation (Terzaghi), H = 0.05 m, n 0.4, K 4e-4 m/s, E_oed 134.6 kPa")
+    configure(f"dp{resolutions[0]}")
+    print(f"# One-dimensional consolidation (Terzaghi), H = {H:g} m, n {N:g}, K {K:g} m/s, E_oed {E_OED / 1e3:.1f} kPa")
     print(f"# B = {B:.4f}, c_v = {CV:.4e} m^2/s, H^2/c_v = {H * H / CV:.3f} s, u0 at the floor = {U0:.1f} Pa")
     print("# Under its own buoyant weight, started undrained (cases dp<N>)")
-    print(HEADER % "u0(H)")
+    print(HEADER.format(scale="u0(H)", T_FROM=T_FROM, END_TIME=END_TIME))
     problems = [("self-weight", self_weight, "u0(H)")]
     if all(os.path.isdir(f"load{n}") for n in resolutions):
         problems.append(("surface load", surface_load, "B q"))
@@ -230,7 +278,7 @@ def main(resolutions):
             q, tr = load_of(f"load{resolutions[0]}")
             print(f"# Under a surface load q = {q:g} Pa raised over t_r = {tr:g} s (T = {CV * tr / H ** 2:.3f}), "
                   f"started drained for its own weight (cases load<N>); B q = {B * q:.1f} Pa")
-            print(HEADER % "(B q)")
+            print(HEADER.format(scale="(B q)", T_FROM=T_FROM, END_TIME=END_TIME))
         results[name] = {n: evaluate(n, make(n)) for n in resolutions}
         finest = results[name][max(resolutions)]
         ok &= max(finest["errs"]) <= ERR_TARGET and abs(finest["cv"]) <= CV_TARGET
@@ -250,7 +298,7 @@ def plot(results, makers):
         return
     rows = len(results)
     fig, axes = plt.subplots(rows, 2, figsize=(11, 4.5 * rows), squeeze=False)
-    tt = np.linspace(0.002, 0.48, 240)
+    tt = np.linspace(0.002, END_TIME, 240)
     colours = ["C0", "C1", "C2", "C3"]
     styles = {0: ":", 1: "--"}
     for row, (name, res) in enumerate(results.items()):
@@ -266,7 +314,7 @@ def plot(results, makers):
                         label=f"SPH H/dp {n}" if k == 0 else None)
         ax.set_xlabel("T = c_v t / H^2")
         ax.set_ylabel(f"excess pore pressure u / {label}")
-        ax.set_xlim(0, CV * 0.48 / H ** 2)
+        ax.set_xlim(0, CV * END_TIME / H ** 2)
         ax.set_ylim(-0.2, 1.4)
         ax.legend(fontsize=7, ncol=2)
         ax.set_title(f"Excess pore pressure ({name})")
@@ -275,7 +323,7 @@ def plot(results, makers):
             bx.plot(CV * r["ts"] / H ** 2, r["Us"], "o" if i else "s", ms=4, mfc="none", label=f"SPH H/dp {n}: settlement / s_inf")
         bx.set_xlabel("T = c_v t / H^2")
         bx.set_ylabel("degree of consolidation U")
-        bx.set_xlim(0, CV * 0.48 / H ** 2)
+        bx.set_xlim(0, CV * END_TIME / H ** 2)
         bx.set_ylim(0, 1.2)
         bx.legend(fontsize=8)
         bx.set_title(f"Settlement of the soil surface ({name})")
