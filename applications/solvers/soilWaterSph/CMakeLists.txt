@@ -1,2 +1,2 @@
 add_executable(soilWaterSph soilWaterSph.cpp)
-target_link_libraries(soilWaterSph PRIVATE sphCore)
+target_link_libraries(soilWaterSph PRIVATE sphCore sphParallel)

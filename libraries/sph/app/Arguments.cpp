@@ -47,8 +47,8 @@ po::options_description parallelOption() {
 
 void refuseParallel(const AppArguments& args, const std::string& application) {
     if (args.vm.count("parallel"))
-        throw InputError(application + " -parallel: only liquidSph runs in parallel so far (the soil's halo is not built, issue 17); "
-                         "run " + application + " without -parallel");
+        throw InputError(application + " -parallel: only liquidSph and soilWaterSph (a fixed skeleton) run in parallel so far "
+                         "(issue 17); run " + application + " without -parallel");
 }
 
 namespace {

@@ -119,6 +119,7 @@ std::string Decomposition<D>::write() const {
       << "subdomains  " << parts() << ";\nnodes\n(\n";
     for (const auto& n : nodes_) o << "    (" << n.axis << " " << n.cut << " " << n.lower << " " << n.upper << " " << n.part << ")\n";
     o << ");\n";
+    if (haloWidth_ > 0) o << "haloWidth   " << haloWidth_ << ";\n";
     return o.str();
 }
 
@@ -142,6 +143,8 @@ Decomposition<D> Decomposition<D>::read(const std::string& file, const Box<D>& d
     if (parts < 1 || N != 2 * parts - 1) d.fail("nodes", "a bisection of " + std::to_string(parts) + " subdomains has " + std::to_string(2 * parts - 1) + " nodes");
     r.boxes_.resize(parts);
     r.boxesFrom(0, domain);
+    r.haloWidth_ = d.getOrDefault<double>("haloWidth", 0);
+    if (!(r.haloWidth_ >= 0)) d.fail("haloWidth", "must be >= 0 (a length, m)");
     return r;
 }
 

@@ -38,6 +38,12 @@ public:
     // Reads what write() wrote; the boxes follow from the cuts and the domain.
     static Decomposition read(const std::string& file, const Box<D>& domain);
 
+    // The halo width a run had reached, saved with the cuts where it grows
+    // (the water in a soil: its smoothing lengths follow its volume), so that
+    // a restart plans the same ghosts; 0: not saved (the liquid's is fixed).
+    Real haloWidth() const { return haloWidth_; }
+    void setHaloWidth(Real w) { haloWidth_ = w; }
+
 private:
     struct Node {
         int axis = -1;   // -1: a leaf
@@ -51,6 +57,7 @@ private:
     std::vector<Node> nodes_;
     std::vector<Box<D>> boxes_;
     int partCounter_ = 0;
+    Real haloWidth_ = 0;
 };
 
 // system/decomposeParDict: numberOfSubdomains N; method rcb; rebalance f;

@@ -23,7 +23,6 @@
 // saved with the processor folders with the decomposition itself, so that a
 // restart plans the same lists and rebuilds at the same steps as a run that
 // did not stop: the results are the same, bit for bit.
-#include "sph/liquid/EquationOfState.hpp"
 #include "sph/parallel/Decomposition.hpp"
 #include "sph/parallel/ParticleBuffer.hpp"
 #include "sph/parallel/Pstream.hpp"
@@ -32,6 +31,7 @@
 #include <array>
 #include <cmath>
 #include <iostream>
+#include <stdexcept>
 
 namespace sph {
 
@@ -100,11 +100,13 @@ public:
         plan(L, W, false);
     }
 
-    // Collective: appends this step's ghosts (positions, velocities, densities, masses).
-    void appendGhosts(ParticleSet<D>& L) {
+    // Collective: appends this step's ghosts (positions, velocities, densities,
+    // masses, and the fields named in `extra`).
+    void appendGhosts(ParticleSet<D>& L, const std::vector<std::string>& extra = {}) {
         nOwned_ = L.size();
         std::vector<Bytes> out(peers_.size());
-        static const std::vector<std::string> ghostFields{"position", "velocity", "density", "mass"};
+        std::vector<std::string> ghostFields{"position", "velocity", "density", "mass"};
+        ghostFields.insert(ghostFields.end(), extra.begin(), extra.end());
         for (std::size_t k = 0; k < peers_.size(); ++k) out[k] = packParticles(L, send_[k], ghostFields);
         const auto in = Pstream::comm().exchange(peers_, out);
         recvCount_.assign(peers_.size(), 0);
@@ -126,18 +128,34 @@ public:
             at += recvCount_[k];
         }
     }
-    // Collective: the Adami state (pressure, ghost velocity) of the walls whose box is another process's.
-    void refreshWalls(ParticleSet<D>& W, const EquationOfState& eos) {
+    // Collective: the ghosts' values of a per-particle array (owned entries
+    // first, then the ghosts, as appended) from their owners.
+    void refreshValues(std::vector<Real>& a) {
         std::vector<Bytes> out(peers_.size());
         for (std::size_t k = 0; k < peers_.size(); ++k)
-            for (auto w : wallSend_[k]) { buffer::put(out[k], W.p[w]); buffer::put(out[k], W.vb[w]); }
+            for (auto i : send_[k]) buffer::put(out[k], a[i]);
+        const auto in = Pstream::comm().exchange(peers_, out);
+        std::size_t at = nOwned_;
+        for (std::size_t k = 0; k < peers_.size(); ++k) {
+            if (in[k].size() != recvCount_[k] * sizeof(Real)) throw std::runtime_error("ghost refresh: size mismatch");
+            buffer::Reader r(in[k]);
+            for (std::size_t n = 0; n < recvCount_[k]; ++n) a[at++] = r.get<Real>();
+        }
+    }
+    // Collective: the Adami state (pressure, density, ghost velocity) of the
+    // walls whose box is another process's. The density comes as its owner
+    // made it (a soil's walls scale it by their porosity).
+    void refreshWalls(ParticleSet<D>& W) {
+        std::vector<Bytes> out(peers_.size());
+        for (std::size_t k = 0; k < peers_.size(); ++k)
+            for (auto w : wallSend_[k]) { buffer::put(out[k], W.p[w]); buffer::put(out[k], W.rho[w]); buffer::put(out[k], W.vb[w]); }
         const auto in = Pstream::comm().exchange(peers_, out);
         for (std::size_t k = 0; k < peers_.size(); ++k) {
             buffer::Reader r(in[k]);
             for (auto w : wallRecv_[k]) {
                 W.p[w] = r.get<Real>();
+                W.rho[w] = r.get<Real>();
                 W.vb[w] = r.get<Vec<D>>();
-                eos.densities(&W.p[w], nullptr, &W.rho[w], 1);
             }
         }
     }
@@ -150,6 +168,13 @@ public:
         if (f.empty()) return;
         Pstream::comm().allReduce(f.front().data(), int(f.size() * D), Communicator::Op::sum);
     }
+    // The halo's width from the next plan on (a soil's liquid: its smoothing
+    // lengths grew); saved with the decomposition, which a restart resumes.
+    void setWidth(Real w) {
+        width_ = w;
+        dec_.setHaloWidth(w);
+    }
+    Real width() const { return width_; }
     std::size_t owned() const { return nOwned_; }
     long rebalances() const { return rebalances_; }
     std::size_t peers() const { return peers_.size(); }
@@ -199,7 +224,9 @@ private:
             buffer::Reader r(b);
             while (!r.done()) all.push_back(r.get<Vec<D>>());
         }
+        const Real saved = dec_.haloWidth();
         dec_ = Decomposition<D>(all, Pstream::nProcs(), dec_.domain());
+        dec_.setHaloWidth(saved);
     }
 
     // Each owned particle outside this box goes to the process whose box holds it.

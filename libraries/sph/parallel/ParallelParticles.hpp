@@ -19,23 +19,27 @@ void sortById(ParticleSet<D>& s) {
     s.permute(order);
 }
 
-// Collective: every process's walls on every process, in id order.
+// Collective: every process's particles of S's phase on every process, in id
+// order (the walls, and a fixed soil, which every process keeps whole).
 template <int D>
-void replicateWalls(ParticleSet<D>& W) {
-    ParticleSet<D> all(Phase::wall);
-    for (const auto& b : Pstream::comm().allGatherBytes(packAll(W))) all.append(unpackParticles<D>(b, Phase::wall));
+void replicate(ParticleSet<D>& S) {
+    ParticleSet<D> all(S.phase);
+    for (const auto& b : Pstream::comm().allGatherBytes(packAll(S))) all.append(unpackParticles<D>(b, S.phase));
     sortById(all);
-    W = std::move(all);
+    S = std::move(all);
 }
+
+// Whether every process keeps the phase whole (replicate): it writes only its own box's part.
+inline bool replicated(Phase ph) { return ph != Phase::liquid; }
 
 template <int D>
 void removePlanFields(ParticleSet<D>& s) {
     for (const auto& f : LiquidHalo<D>::planFields()) s.extra.erase(f);
 }
 
-// The walls this process writes: those in its box.
+// The part of a replicated set (walls, a fixed soil) this process writes: the particles in its box.
 template <int D>
-ParticleSet<D> ownedWalls(const ParticleSet<D>& W, const Decomposition<D>& dec) {
+ParticleSet<D> ownedPart(const ParticleSet<D>& W, const Decomposition<D>& dec) {
     std::vector<std::uint32_t> mine;
     for (std::size_t w = 0; w < W.size(); ++w)
         if (dec.owner(W.x[w]) == Pstream::rank()) mine.push_back(std::uint32_t(w));
@@ -46,13 +50,13 @@ ParticleSet<D> ownedWalls(const ParticleSet<D>& W, const Decomposition<D>& dec) 
 }
 
 // Collective: the run's particles on the master, each phase in id order
-// (the walls: each process's in its box), without the halo's bookkeeping
+// (walls and soil: each process's in its box), without the halo's bookkeeping
 // fields; the other processes get an empty set.
 template <int D>
 Particles<D> gatherOnMaster(const Particles<D>& p, const Decomposition<D>& dec) {
     Particles<D> all;
     for (Phase ph : allPhases) {
-        const Bytes mine = ph == Phase::wall ? packAll(ownedWalls(p.wall, dec)) : packAll(p[ph]);
+        const Bytes mine = replicated(ph) ? packAll(ownedPart(p[ph], dec)) : packAll(p[ph]);
         for (const auto& b : Pstream::comm().gather(mine, 0)) all[ph].append(unpackParticles<D>(b, ph));
         sortById(all[ph]);
         removePlanFields(all[ph]);

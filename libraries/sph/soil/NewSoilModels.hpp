@@ -12,6 +12,7 @@
 #include "sph/walls/WallBodies.hpp"
 
 #include <memory>
+#include <optional>
 
 namespace sph {
 
@@ -21,9 +22,11 @@ std::unique_ptr<StepModel<D>> newGranularModel(const Schemes& s, const SkeletonP
                                                Real dp, WallBodies<D> bodies, Real maxCo);
 
 // Water in a fixed soil skeleton (the paper's model).
+// parallelRebalance: run on the processes of an MPI run, with this rebalance threshold.
 template <int D>
 std::unique_ptr<StepModel<D>> newSoilWaterModel(const Schemes& s, const LiquidProperties& lp, const SoilProperties& sp, const Vec<D>& g,
-                                                const Box<D>& box, Real dp, soil::PressureForm form, Real maxCo);
+                                                const Box<D>& box, Real dp, soil::PressureForm form, Real maxCo,
+                                                std::optional<Real> parallelRebalance = std::nullopt);
 
 // Water in a moving soil: the liquid model on a soil that the granular model moves.
 template <int D>

@@ -208,7 +208,7 @@ void soilContinuity(ParticleSet<D>& liq, const LiquidWork<D>& w, const VerletLis
                     const ParticleSet<D>& wall, const std::vector<Real>& wallVolume, const CrossList<D>& liqWall,
                     Real hWall, const SoilDensityParams<D>& prm) {
     const Real hydro = prm.rho0 / (prm.c0 * prm.c0);
-    const long N = static_cast<long>(liq.size());
+    const long N = static_cast<long>(liq.rows());  // a parallel run's ghosts are neighbours only
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < N; ++i) {
         const Vec<D> vi = liq.v[i];
@@ -337,7 +337,7 @@ void soilAcceleration(ParticleSet<D>& liq, const LiquidWork<D>& w, const VerletL
                       const ParticleSet<D>& wall, const std::vector<Real>& wallVolume, const CrossList<D>& liqWall,
                       Real hWall, const SoilMomentumParams<D>& prm, Vec<D>* pressureAcc, const WallContact& contact) {
     const bool touch = contact.on();
-    const long N = static_cast<long>(liq.size());
+    const long N = static_cast<long>(liq.rows());  // a parallel run's ghosts are neighbours only
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < N; ++i) {
         const SoilMomentumPair<D, K, Form, Visc, Pull> pair(prm, liq, w, std::size_t(i));

@@ -11,14 +11,19 @@
 #include "sph/soil/CouplingLoops.hpp"
 #include "sph/soil/MomentumDispatch.hpp"
 #include "sph/soil/OutflowBuffer.hpp"
+#include "sph/soil/PartialSaturation.hpp"
 #include "sph/soil/PorePressure.hpp"
 #include "sph/soil/SoilLoops.hpp"
 #include "sph/soil/SoilProperties.hpp"
+#include "sph/soil/SoilWaterHalo.hpp"
+#include "sph/soil/WallPorosity.hpp"
 #include "sph/solver/StepModel.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 #include <cmath>
+#include <memory>
+#include <optional>
 #include <sstream>
 #include <type_traits>
 
@@ -38,7 +43,7 @@ public:
         const Real cell = Real(1.05) * K::supportFactor * h0_;
         liqCells_.setGrid(box_, cell);
         liqList_.setGrid(box_, cell, s.neighbourSkin * K::supportFactor * h0_);
-        wallCells_.setGrid(box_, cell);
+        walls_.setGrid(box_, cell);
         solidCells_.setGrid(box_, cell);
         dens_ = {s.delta, lp.c0, lp.rho0, g};
         mom_ = {lp.mu, s.alpha, lp.c0, g};
@@ -66,7 +71,6 @@ public:
 
     void initialise(Particles<D>& p, Real, bool freshStart) override {
         setupSolid(p);
-        setupWalls(p);
         auto& L = p.liquid;
         const bool hadRate = L.hasField("dragRate");
         if (!hadRate) L.addField("dragRate");
@@ -75,6 +79,12 @@ public:
             if (!L.hasField("waterContent")) L.addField("waterContent");
             if (!L.hasField("suction")) L.addField("suction");
         }
+        restartH_ = !freshStart && sp_.adaptiveSmoothing && L.hasField("smoothingLength");
+        if (halo_) {
+            halo_->start(L, p.wall, resumed_ ? &*resumed_ : nullptr, largestH(L));
+            halo_->appendGhosts(L, restartH_ ? std::vector<std::string>{"smoothingLength"} : std::vector<std::string>{});
+        }
+        setupWalls(p);
         resizeWork(L.size());
         // A restart keeps the file's drag rate when it depends on the speed: it
         // was evaluated at the last step's half-kick velocity, which the
@@ -83,7 +93,6 @@ public:
         const bool keepRate = !freshStart && sp_.nonlinearDrag() && hadRate;
         std::vector<Real> rate;
         if (keepRate) rate = L.field("dragRate");
-        restartH_ = !freshStart && sp_.adaptiveSmoothing && L.hasField("smoothingLength");
         neighbourhood(p, 0, false);
         if (keepRate) L.field("dragRate") = rate;
         if (freshStart) {
@@ -95,6 +104,7 @@ public:
             // densities, whose EOS tension is what packs its liquid into the soil.)
             if (sp_.porosityCorrection) {
                 startDensities(L);
+                if (halo_) halo_->refreshGhosts(L);
                 // An adaptive h follows the density, and the porosity field the h:
                 // until they agree, the first step's h (from these densities) gave
                 // another field than the one they were set from, and the liquid at
@@ -109,6 +119,7 @@ public:
         } else {
             wallState(p);
         }
+        if (halo_) halo_->dropGhosts(L);
     }
 
     // The drag is integrated exactly: it sets no limit (issue 3); the base h is the smallest.
@@ -120,11 +131,22 @@ public:
     void step(Particles<D>& p, Real, Real dt, long index, StepReport<D>& rep) override {
         kickLiquid(p, Real(0.5) * dt);
         drift(p, dt, rep);
-        if (rep.nonFinite) return;
+        // In parallel every process stops together (the others would wait in the halo's exchange).
+        if (halo_ ? Pstream::any(rep.nonFinite) : rep.nonFinite) return;
+        if (halo_) planHalo(p, index);
         update(p, dt, index);
+        if (halo_) halo_->dropGhosts(p.liquid);  // between steps a process holds its own liquid only
         kickLiquid(p, Real(0.5) * dt);
         finishStep(p);
     }
+
+    // A parallel run (soilWaterSph -parallel, a fixed skeleton): the liquid is
+    // decomposed at initialise and a halo kept (SoilWaterHalo.hpp).
+    void runInParallel(double rebalance) {
+        halo_ = std::make_unique<SoilWaterHalo<D>>(box_, K::supportFactor, s_.neighbourSkin * K::supportFactor * h0_, rebalance);
+    }
+    const Decomposition<D>* decomposition() const override { return halo_ ? &halo_->decomposition() : nullptr; }
+    void resumeDecomposition(const Decomposition<D>& d) override { resumed_ = d; }
 
     // The step's phases, which CoupledSoilWaterModel interleaves with the soil's.
     void kickLiquid(Particles<D>& p, Real tau) {
@@ -155,7 +177,7 @@ public:
         {
             typename Timers::Scope t(this->timers_, "density");
             continuity(p);
-            const long N = static_cast<long>(L.size());
+            const long N = static_cast<long>(L.rows());  // a parallel run's ghosts take their owners' densities
 #pragma omp parallel for schedule(static)
             for (long i = 0; i < N; ++i) L.rho[i] += dt * L.drho[i];
             pressures(p);
@@ -222,44 +244,9 @@ private:
         soil::solidConstants(p.solid, sp_.conductivity.get(), g_.norm(), sc_, conductivity_);
     }
 
-    // The walls' porosity: once for a fixed soil, every step for a moving one.
-    // The walls' cells and their own cover change only when they move, and are
-    // kept otherwise (rebuilt each step, the serial cell build and the cover
-    // were half of this pass in a moving soil).
+    // The walls' porosity (WallPorosity.hpp): once for a fixed soil, every step for a moving one.
     void setupWalls(Particles<D>& p) {
-        const auto& W = p.wall;
-        const bool wallsChanged = movingWalls_ || !wallsSetUp_ || wallCover_.size() != W.size();
-        if (wallsChanged) {
-            wallCells_.build(W.x);
-            wallCover_.assign(W.size(), 0);
-            wallsSetUp_ = true;
-        }
-        wallVolume_.resize(W.size());
-        wallNEff_.assign(W.size(), 1);
-        const long NW = static_cast<long>(W.size());
-#pragma omp parallel for schedule(static, 64)  // chunks: the walls near soil are in one part of the list
-        for (long k = 0; k < NW; ++k) {
-            wallVolume_[k] = W.m[k] / lp_.rho0;
-            if (!sp_.porosityCorrection) continue;
-            Real phi = 0, bulk = 0;
-            solidCells_.forNeighbours(W.x[k], p.solid.x, K::supportFactor * h0_, [&](std::uint32_t j, const Vec<D>&, Real r2) {
-                const Real Wk = K::W(std::sqrt(r2), h0_);
-                phi += sc_.trueVolume[j] * Wk;
-                bulk += sc_.bulkVolume[j] * Wk;
-            });
-            // Moving walls, no soil near: n_w = 1 whatever the wall's cover, which
-            // the next step takes again (most of a paddle is out of the bed).
-            // Walls that stand keep the cover of every particle: soil may come later.
-            if (movingWalls_ && !(phi > 0)) continue;
-            if (wallsChanged) {
-                Real cover = 0;
-                wallCells_.forNeighbours(W.x[k], W.x, K::supportFactor * h0_, [&](std::uint32_t j, const Vec<D>&, Real r2) {
-                    cover += W.m[j] / lp_.rho0 * K::W(std::sqrt(r2), h0_);
-                });
-                wallCover_[k] = cover;
-            }
-            wallNEff_[k] = std::clamp(1 - phi / std::max({Real(0.25), 1 - wallCover_[k], bulk}), sp_.minPorosity, Real(1));
-        }
+        walls_.update(p.wall, p.solid, solidCells_, sc_, lp_.rho0, h0_, sp_.porosityCorrection, sp_.minPorosity, movingWalls_);
     }
 
     void resizeWork(std::size_t n) {
@@ -283,41 +270,6 @@ private:
     bool unsaturated() const { return sp_.unsaturated.active(); }
     bool suctionOn() const { return sp_.unsaturated.suctionActs(); }
 
-    // A nonlinear drag law on one thread's share [b, e): the speeds inline
-    // (the soil is fixed, so |v_L - v_S| = |v_L|), then one call (DragLaw.hpp).
-    // It sees Darcy's rate n (g/K), before any division by k_r.
-    void scaleDrag(const ParticleSet<D>& L, Real* beta, long b, long e) {
-        for (long i = b; i < e; ++i) w_.speed[i] = L.v[i].norm();
-        sp_.drag->scaleRates(w_.speed.data() + b, w_.porosity.data() + b, w_.gOverK.data() + b, g_.norm(), beta + b, e - b);
-    }
-
-    // Modifications 3 and 4 at the current positions: Theta from the water
-    // content, the drag rate (scaled by a nonlinear drag law, then) divided by
-    // k_r(Theta), the suction S(n, Theta).
-    // Each law is one call over all particles (PermeabilityLaw.hpp).
-    // h_c is the soil's (its pores'), not the smoothed field's: at the soil
-    // surface the field rises towards 1 over 2h and h_c(n) towards 0, which
-    // held the first few dp of a suction front 20 % behind Green-Ampt; so the
-    // suction law reads soilPorosity.
-    void partialSaturation(Particles<D>& p) {
-        auto& L = p.liquid;
-        soil::waterContent<D, K>(L, w_, liqList_, lp_.rho0);
-        const auto& u = sp_.unsaturated;
-        const bool reduce = u.reducesFlow(), pull = u.suctionActs(), nonlinear = sp_.nonlinearDrag();
-        const Real rhoG = lp_.rho0 * g_.norm();
-        Real* beta = L.field("dragRate").data();
-        const long N = static_cast<long>(L.size());
-        // Each thread hands the laws its own share: one call per law and thread.
-        forThreadShares(N, [&](long b, long e) {
-            for (long i = b; i < e; ++i) Theta_[i] = u.retention.normalised(w_.theta[i]);
-            if (nonlinear) scaleDrag(L, beta, b, e);
-            if (reduce) u.permeability->divideRates(Theta_.data() + b, beta + b, e - b);
-            if (pull) u.suction->suctions(rhoG, w_.soilPorosity.data() + b, Theta_.data() + b, suction_.data() + b, w_.dryPull.data() + b, e - b);
-        });
-        L.field("waterContent") = w_.theta;
-        L.field("suction") = suction_;
-    }
-
     // Smoothing lengths, cells, porosity and drag rate at the current positions.
     void neighbourhood(Particles<D>& p, long index, bool reorder) {
         if (mobile_) {  // the soil moved: its volumes (from its density), cells and the walls' porosity
@@ -329,17 +281,19 @@ private:
         typename Timers::Scope t(this->timers_, "porosity and drag");
         auto& L = p.liquid;
         if (mobile_)
-            soil::porosityAndDrag<D, K, true>(L, w_, p.solid, liqSolid_, sc_, p.wall, wallVolume_, liqWall_, h0_,
+            soil::porosityAndDrag<D, K, true>(L, w_, p.solid, liqSolid_, sc_, p.wall, walls_.volume(), liqWall_, h0_,
                                               sp_.minPorosity, sp_.porosityCorrection, L.field("dragRate"), &exchange_.kept);
         else
-            soil::porosityAndDrag<D, K>(L, w_, p.solid, liqSolid_, sc_, p.wall, wallVolume_, liqWall_, h0_,
+            soil::porosityAndDrag<D, K>(L, w_, p.solid, liqSolid_, sc_, p.wall, walls_.volume(), liqWall_, h0_,
                                         sp_.minPorosity, sp_.porosityCorrection, L.field("dragRate"));
+        if (halo_) halo_->refreshValues(w_.nEff);  // a ghost's own wall sums may be cut: its owner's porosity
         L.field("porosity") = w_.porosity;
         if (unsaturated()) {
-            partialSaturation(p);  // a nonlinear drag law shares its parallel region
+            // A nonlinear drag law shares its parallel region (PartialSaturation.hpp).
+            soil::partialSaturation<D, K>(L, w_, liqList_, sp_, lp_.rho0, g_.norm(), Theta_, suction_);
         } else if (sp_.nonlinearDrag()) {
             Real* beta = L.field("dragRate").data();
-            forThreadShares(static_cast<long>(L.size()), [&](long b, long e) { scaleDrag(L, beta, b, e); });
+            forThreadShares(static_cast<long>(L.size()), [&](long b, long e) { soil::scaleDrag(L, w_, *sp_.drag, g_.norm(), beta, b, e); });
         }
         buffer_.mark(L, box_);
         if (mobile_) soilNeighbours(p);
@@ -379,7 +333,11 @@ private:
             neighbourhood(p, 0, false);
             startDensities(L);
             Real moved = 0;
-            for (std::size_t i = 0; i < L.size(); ++i) moved = std::max(moved, std::abs(w_.h[i] - h[i]) / h[i]);
+            for (std::size_t i = 0; i < L.rows(); ++i) moved = std::max(moved, std::abs(w_.h[i] - h[i]) / h[i]);
+            if (halo_) {
+                halo_->refreshGhosts(L);
+                moved = Pstream::max(moved);  // every process takes the same rounds
+            }
             if (moved < 1e-9) return;
         }
     }
@@ -389,22 +347,47 @@ private:
     void outletVelocities(ParticleSet<D>& L) { buffer_.velocities(L, liqCells_, w_.h, hMax_); }
     void outletPressures(ParticleSet<D>& L) { buffer_.pressures(L, liqCells_, w_.h, hMax_, w_.nEff, lp_.rho0); }
 
+    // Liquid particle i's smoothing length for the next neighbourhood pass: from
+    // its volume (adaptive), or the time folder's at a restart's first pass.
+    Real smoothingLength(const ParticleSet<D>& L, std::size_t i) const {
+        if (restartH_) return L.extra.at("smoothingLength")[i];
+        if (!sp_.adaptiveSmoothing) return h0_;
+        return std::clamp(s_.hCoeff * std::pow(L.m[i] / L.rho[i], Real(1) / D), h0_, sp_.maxSmoothingRatio * h0_);
+    }
+    Real largestH(const ParticleSet<D>& L) const {
+        Real h = h0_;
+        for (std::size_t i = 0; i < L.rows(); ++i) h = std::max(h, smoothingLength(L, i));
+        return h;
+    }
+
+    // A parallel run, after the drift: the halo planned again when due (the
+    // liquid migrates and may be renumbered, the walls near the box are chosen
+    // again), then this step's ghosts.
+    void planHalo(Particles<D>& p, long index) {
+        typename Timers::Scope t(this->timers_, "neighbour search");
+        auto& L = p.liquid;
+        const bool renumber = s_.reorderInterval > 0 && index % s_.reorderInterval == 0;
+        haloPlanned_ = halo_->plan(L, p.wall, largestH(L), renumber, [&] {
+            if (!renumber) return;
+            liqCells_.build(L.x);
+            L.permute(liqCells_.order());
+        });
+        if (haloPlanned_) {
+            walls_.invalidate();  // another wall set: its cells, cover and porosity anew
+            setupWalls(p);
+        }
+        halo_->appendGhosts(L);
+        resizeWork(L.size());
+    }
+
     void neighbourSearch(Particles<D>& p, long index, bool reorder) {
         typename Timers::Scope t(this->timers_, "neighbour search");
         auto& L = p.liquid;
         const long N = static_cast<long>(L.size());
         Real hMax = h0_;
-        const Real hCap = sp_.maxSmoothingRatio * h0_;
-        const Real* fileH = restartH_ ? L.field("smoothingLength").data() : nullptr;
 #pragma omp parallel for schedule(static) reduction(max : hMax)
         for (long i = 0; i < N; ++i) {
-            Real h = h0_;
-            if (fileH) {
-                h = fileH[i];
-            } else if (sp_.adaptiveSmoothing) {
-                const Real vol = L.m[i] / L.rho[i];
-                h = std::clamp(s_.hCoeff * std::pow(vol, Real(1) / D), h0_, hCap);
-            }
+            const Real h = smoothingLength(L, std::size_t(i));
             w_.h[i] = h;
             hMax = std::max(hMax, h);
         }
@@ -418,7 +401,8 @@ private:
         restartH_ = false;
         hMax_ = hMax;
         liqCells_.build(L.x);
-        const bool renumber = reorder && s_.reorderInterval > 0 && index % s_.reorderInterval == 0;
+        // In parallel the halo renumbers, at its plans (planHalo).
+        const bool renumber = !halo_ && reorder && s_.reorderInterval > 0 && index % s_.reorderInterval == 0;
         bool unfollowed = false;  // renumbered, and the liquid's own list was not of this set
         if (renumber) {
             const auto order = liqCells_.order();
@@ -442,9 +426,14 @@ private:
         {
             // One Verlet list for the liquid-liquid loops (water content,
             // continuity, forces); each pair still checks its own (h_i + h_j)/2.
-            const Real hm = hMax_;
-            liqList_.update(L.x, [&](std::size_t i) { return K::supportFactor * Real(0.5) * (w_.h[i] + hm); }, unfollowed || !reorder);
-            updateFixedNeighbours(p, !reorder);
+            // A planned halo has new ghosts and numbers: every list anew. Ghosts have no rows.
+            const bool planned = haloPlanned_;
+            haloPlanned_ = false;
+            const Real hm = hMax_, none = -s_.neighbourSkin * K::supportFactor * h0_;
+            const std::size_t rows = L.rows();
+            liqList_.update(L.x, [&](std::size_t i) { return i < rows ? K::supportFactor * Real(0.5) * (w_.h[i] + hm) : none; },
+                            unfollowed || !reorder || planned);
+            updateFixedNeighbours(p, !reorder || planned);
         }
     }
 
@@ -480,7 +469,7 @@ private:
         if (movingWalls_) wallX0_ = p.wall.x;
         auto radius = [&](std::size_t i) { return K::supportFactor * w_.h[i] + skin; };
         liqSolid_.build(L.x, p.solid.x, solidCells_, radius);
-        liqWall_.build(L.x, p.wall.x, wallCells_, radius);
+        liqWall_.build(L.x, p.wall.x, walls_.cells(), radius);
         if (mobile_) {
             // The soil's liquid neighbours within the widest support plus the skin (the pairs check their own h_s).
             solidX0_ = p.solid.x;
@@ -509,18 +498,20 @@ private:
         else
             soil::saturatedPressures<D>(L, w_, *lp_.eos);
         outletPressures(L);
+        if (halo_) halo_->refreshGhosts(L);
     }
 
     void wallState(Particles<D>& p) {
-        soil::soilWallState<D, K>(p.wall, wallNEff_, p.liquid, w_, liqCells_, hMax_, h0_, *lp_.eos, g_);
+        soil::soilWallState<D, K>(p.wall, walls_.nEff(), p.liquid, w_, liqCells_, hMax_, h0_, *lp_.eos, g_);
+        if (halo_) halo_->refreshWalls(p.wall);
     }
 
     void continuity(Particles<D>& p) {
         auto& L = p.liquid;
         switch (s_.diffusion) {
-            case DensityDiffusion::none: soil::soilContinuity<D, K, DensityDiffusion::none>(L, w_, liqList_, p.wall, wallVolume_, liqWall_, h0_, dens_); break;
-            case DensityDiffusion::Molteni: soil::soilContinuity<D, K, DensityDiffusion::Molteni>(L, w_, liqList_, p.wall, wallVolume_, liqWall_, h0_, dens_); break;
-            case DensityDiffusion::Fourtakas: soil::soilContinuity<D, K, DensityDiffusion::Fourtakas>(L, w_, liqList_, p.wall, wallVolume_, liqWall_, h0_, dens_); break;
+            case DensityDiffusion::none: soil::soilContinuity<D, K, DensityDiffusion::none>(L, w_, liqList_, p.wall, walls_.volume(), liqWall_, h0_, dens_); break;
+            case DensityDiffusion::Molteni: soil::soilContinuity<D, K, DensityDiffusion::Molteni>(L, w_, liqList_, p.wall, walls_.volume(), liqWall_, h0_, dens_); break;
+            case DensityDiffusion::Fourtakas: soil::soilContinuity<D, K, DensityDiffusion::Fourtakas>(L, w_, liqList_, p.wall, walls_.volume(), liqWall_, h0_, dens_); break;
         }
     }
 
@@ -532,7 +523,7 @@ private:
         Vec<D>* pa = mobile_ ? pressureAcc_.data() : nullptr;
         momentumDispatch([&](auto form, auto pull, auto visc) {
             soil::soilAcceleration<D, K, decltype(form)::value, decltype(visc)::value, decltype(pull)::value>(
-                L, w_, liqList_, p.wall, wallVolume_, liqWall_, h0_, mom_, pa, contact_);
+                L, w_, liqList_, p.wall, walls_.volume(), liqWall_, h0_, mom_, pa, contact_);
         });
     }
 
@@ -542,7 +533,7 @@ public:
         std::vector<Vec<D>> f;
         momentumDispatch([&](auto form, auto pull, auto visc) {
             f = soil::soilWallForces<D, K, decltype(form)::value, decltype(visc)::value, decltype(pull)::value>(
-                p.liquid, w_, p.wall, wallVolume_, liqWall_, h0_, mom_, contact_);
+                p.liquid, w_, p.wall, walls_.volume(), liqWall_, h0_, mom_, contact_);
         });
         return f;
     }
@@ -563,9 +554,8 @@ private:
     soil::PressureForm form_;
     Real maxCo_ = 0.25;
     Real hMax_ = 0;
-    CellList<D> liqCells_, wallCells_, solidCells_;
-    std::vector<Real> wallCover_;      // sum_j V_j W of the walls around each wall particle (setupWalls)
-    bool wallsSetUp_ = false;          // wallCells_ and wallCover_ hold the walls' positions
+    CellList<D> liqCells_, solidCells_;
+    soil::WallPorosity<D, K> walls_;   // the walls' cells, volumes and porosity
     CrossList<D> liqSolid_, liqWall_;  // fixed neighbours of the liquid (updateFixedNeighbours)
     CrossList<D> solidLiq_;            // a moving soil's liquid neighbours
     soil::DragExchange<D> exchange_;   // a moving soil's drag impulses
@@ -585,13 +575,15 @@ private:
     VerletList<D> liqList_;
     soil::SolidConstants sc_;
     soil::LiquidWork<D> w_;
-    std::vector<Real> wallVolume_, wallNEff_;
     std::vector<Real> suction_;  // S per liquid particle (partly saturated soil only)
     std::vector<Real> Theta_;    // normalised water content (partly saturated soil only)
     std::vector<Real> intrinsic_;  // the EOS's input density (partly saturated soil only)
     soil::OutflowBuffer<D, K> buffer_;
     soil::SoilDensityParams<D> dens_;
     soil::SoilMomentumParams<D> mom_;
+    std::unique_ptr<SoilWaterHalo<D>> halo_;   // a parallel run's ghosts and decomposition
+    std::optional<Decomposition<D>> resumed_;  // a parallel restart's saved decomposition
+    bool haloPlanned_ = false;                 // this step's halo was planned: the next search builds every list
 };
 
 }  // namespace sph

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 namespace sph {
 
@@ -25,6 +26,7 @@ std::unique_ptr<StepModel<D>> makeSoilWaterModel(const std::string& caseDir, Rea
     const Box<D> box = readDomain<D>(caseDir, p, s.hCoeff * dp);
     const std::string spFile = caseDir + "/constant/soilProperties";
     std::unique_ptr<StepModel<D>> model;
+    const std::optional<Real> rebalance = parallelRebalance(caseDir);
 
     // A moving skeleton (issue 13). Dry: the soil alone, with no liquid file read.
     const SkeletonProperties sk = std::filesystem::exists(spFile) ? SkeletonProperties::read(Dictionary::fromFile(spFile)) : SkeletonProperties{};
@@ -34,6 +36,10 @@ std::unique_ptr<StepModel<D>> makeSoilWaterModel(const std::string& caseDir, Rea
         if (p.solid.empty())
             throw InputError("skeleton elastoplastic moves the soil, and this case has no solid particles", spFile, spDict.lineOf("skeleton"));
     }
+    if (sk.mobile && rebalance)
+        throw InputError("soilWaterSph -parallel runs a fixed skeleton; a moving soil (skeleton elastoplastic) does not run in "
+                         "parallel yet (its halo is not built, issue 17): run it without -parallel", spFile,
+                         Dictionary::fromFile(spFile).lineOf("skeleton"));
     if (sk.mobile && p.liquid.empty()) {
         rejectOutflowBuffer(caseDir, "the outflow buffer is an open boundary for water, and this dry soil case has no liquid; remove the entry");
         return newGranularModel<D>(s, sk, g, box, dp, WallBodies<D>::read(caseDir), tc.maxCo);
@@ -46,7 +52,7 @@ std::unique_ptr<StepModel<D>> makeSoilWaterModel(const std::string& caseDir, Rea
         rejectOutflowBuffer(caseDir, "the outflow buffer is an open boundary for flow out of soil, and this case has no solid "
                                      "particles (it runs the liquid model); remove the entry");
         std::cout << "No solid particles: running the liquid model (no soil terms)\n";
-        return newLiquidModel<D>(s, lp, g, box, dp, WallBodies<D>::read(caseDir), tc.maxCo);
+        return newLiquidModel<D>(s, lp, g, box, dp, WallBodies<D>::read(caseDir), tc.maxCo, rebalance);
     }
     if (s.viscosity == Viscosity::laminarMonaghan)
         throw InputError("viscosity laminarMonaghan is a liquid scheme; the two-phase model uses laminar (Morris) or "
@@ -74,7 +80,9 @@ std::unique_ptr<StepModel<D>> makeSoilWaterModel(const std::string& caseDir, Rea
                              "soil's moving porosity", spFile, Dictionary::fromFile(spFile).lineOf("model"));
         model = newCoupledSoilWaterModel<D>(s, lp, sp, sk, g, box, dp, form, WallBodies<D>::read(caseDir), tc.maxCo);
     } else {
-        model = newSoilWaterModel<D>(s, lp, sp, g, box, dp, form, tc.maxCo);
+        if (rebalance)
+            rejectOutflowBuffer(caseDir, "the outflow buffer does not run in parallel yet (issue 17): run the case without -parallel");
+        model = newSoilWaterModel<D>(s, lp, sp, g, box, dp, form, tc.maxCo, rebalance);
     }
     // Log the permeability in both units (MODEL.md §5).
     if (!p.solid.empty() && p.solid.extra.count("conductivity")) {

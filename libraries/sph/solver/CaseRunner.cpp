@@ -163,6 +163,16 @@ void rejectOutflowBuffer(const std::string& caseDir, const std::string& why) {
     if (d.found("outflowBuffer")) d.fail("outflowBuffer", why);
 }
 
+std::optional<Real> parallelRebalance(const std::string& caseDir) {
+    if (!Pstream::parallel()) return std::nullopt;
+    const DecomposeParDict dpd = DecomposeParDict::read(caseDir);
+    if (dpd.subdomains != Pstream::nProcs())
+        throw InputError("numberOfSubdomains " + std::to_string(dpd.subdomains) + " but mpirun started " +
+                         std::to_string(Pstream::nProcs()) + " processes (mpirun -np " + std::to_string(dpd.subdomains) + ")",
+                         caseDir + "/system/decomposeParDict", 0);
+    return dpd.rebalance;
+}
+
 int caseDimension(const std::string& caseDir, const TimeControl& tc, std::string& startFolder) {
     double t0 = 0;
     const std::string root = Pstream::timeRoot(caseDir);
@@ -218,7 +228,10 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
     TimeState ts = readTimeState(root + "/" + startName, folderTime);
     const Real dp = readTimeFolder<D>(root + "/" + startName, p);
     checkPhases(root + "/" + startName, ts);
-    if (parallel) replicateWalls(p.wall);  // every process keeps every wall
+    if (parallel) {  // every process keeps every wall, and the whole of a fixed soil
+        replicate(p.wall);
+        replicate(p.solid);
+    }
     if (ts.value >= tc.endTime)
         throw InputError("start time " + startName + " is not before endTime " + tc.timeName(tc.endTime), caseDir + "/system/controlDict", controlDict.lineOf("endTime"));
     auto model = factory(caseDir, dp, p, tc);
@@ -309,11 +322,11 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
         fs::remove_all(tmp);
         fs::create_directories(tmp);
         std::string phases;
-        // A process writes its own liquid and soil, the walls in its box, and the cuts that a restart resumes.
+        // A process writes its own liquid, the walls and soil in its box, and the cuts that a restart resumes.
         const Decomposition<D>* dec = parallel ? model->decomposition() : nullptr;
-        ParticleSet<D> walls = dec ? ownedWalls(p.wall, *dec) : ParticleSet<D>(Phase::wall);
         for (Phase ph : allPhases) {
-            ParticleSet<D>& set = dec && ph == Phase::wall ? walls : p[ph];
+            ParticleSet<D> part = dec && replicated(ph) ? ownedPart(p[ph], *dec) : ParticleSet<D>(ph);
+            ParticleSet<D>& set = dec && replicated(ph) ? part : p[ph];
             // A phase the run has is written by every process, also where its share is empty.
             const double inRun = global(double(p[ph].size()));  // collective: every process asks
             if (set.empty() && !(parallel && inRun > 0)) continue;

@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace sph {
@@ -42,5 +43,9 @@ Box<D> readDomain(const std::string& caseDir, const Particles<D>& p, Real h);
 // For models without the outflow buffer: fails at constant/domain's
 // outflowBuffer entry (file and line) if the case gives one.
 void rejectOutflowBuffer(const std::string& caseDir, const std::string& why);
+
+// A parallel run's rebalance threshold from system/decomposeParDict, whose
+// numberOfSubdomains must be the process count; none in a serial run.
+std::optional<Real> parallelRebalance(const std::string& caseDir);
 
 }  // namespace sph

@@ -98,7 +98,8 @@ public:
         {
             typename Timers::Scope t(this->timers_, "integration");
             kickDrift<D>(L, box_, dt, rep);
-            if (rep.nonFinite) return;
+            // In parallel every process stops together (the others would wait in the halo's exchange).
+            if (halo_ ? Pstream::any(rep.nonFinite) : rep.nonFinite) return;
             bodies_.move(p.wall, time);  // exact: from the motion at the step's end
         }
         {
@@ -202,7 +203,7 @@ private:
 
     void wallState(Particles<D>& p) {
         adamiWallState<D, K>(p.wall, p.liquid, wallLiquid_, kernel_, *lp_.eos, g_);
-        if (halo_) halo_->refreshWalls(p.wall, *lp_.eos);
+        if (halo_) halo_->refreshWalls(p.wall);
     }
 
     void pressures(Particles<D>& p) {

@@ -4,8 +4,6 @@
 #include "sph/dictionary/Dictionary.hpp"
 #include "sph/dictionary/InputError.hpp"
 #include "sph/kernels/KernelList.hpp"
-#include "sph/parallel/Decomposition.hpp"
-#include "sph/parallel/Pstream.hpp"
 #include "sph/solver/CaseRunner.hpp"
 #include "sph/solver/NewLiquidModel.hpp"
 
@@ -26,16 +24,7 @@ std::unique_ptr<StepModel<D>> makeLiquidModel(const std::string& caseDir, Real d
     const Box<D> box = readDomain<D>(caseDir, p, s.hCoeff * dp);
     rejectOutflowBuffer(caseDir, "liquidSph has no outflow buffer (it is soilWaterSph's open boundary for flow out of soil); "
                                  "remove the entry: particles leave through the outflow face as they cross it");
-    std::optional<Real> rebalance;
-    if (Pstream::parallel()) {
-        const DecomposeParDict dpd = DecomposeParDict::read(caseDir);
-        if (dpd.subdomains != Pstream::nProcs())
-            throw InputError("numberOfSubdomains " + std::to_string(dpd.subdomains) + " but mpirun started " +
-                             std::to_string(Pstream::nProcs()) + " processes (mpirun -np " + std::to_string(dpd.subdomains) + ")",
-                             caseDir + "/system/decomposeParDict", 0);
-        rebalance = dpd.rebalance;
-    }
-    return newLiquidModel<D>(s, lp, g, box, dp, WallBodies<D>::read(caseDir), tc.maxCo, rebalance);
+    return newLiquidModel<D>(s, lp, g, box, dp, WallBodies<D>::read(caseDir), tc.maxCo, parallelRebalance(caseDir));
 }
 
 }  // namespace

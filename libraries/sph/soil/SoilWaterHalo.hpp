@@ -1,0 +1,82 @@
+#pragma once
+// soilWaterSph -parallel with a fixed soil skeleton (issue 17): the liquid's
+// halo (sph/parallel/LiquidHalo.hpp) for water in and around a soil that
+// every process keeps whole. The skeleton is fixed, so it is read once,
+// replicated at the start (CaseRunner) and never sent again; each process
+// writes the soil in its own box.
+//
+// What differs from the liquid alone:
+// - The water's smoothing length follows its volume (adaptive h: h0 n^(-1/D)
+//   in the pores, more where they are partly filled), so the halo is as wide
+//   as 2 h_max + skin with h_max 25 % above the largest h the run has had;
+//   when h grows past that, every process plans again, wider. The width is
+//   saved with the cuts, so a restart plans the same ghosts.
+// - A ghost's porosity is its owner's (refreshed after each neighbourhood
+//   pass): its own sums over the walls would be cut where this process keeps
+//   no walls (those beyond the halo width of its box).
+// - Pressures and densities of the ghosts come after the EOS, and the walls'
+//   Adami state (with its porosity-scaled density) after the wall pass, as
+//   for the liquid alone.
+#include "sph/parallel/LiquidHalo.hpp"
+#include "sph/parallel/Pstream.hpp"
+
+#include <optional>
+
+namespace sph {
+
+template <int D>
+class SoilWaterHalo {
+public:
+    // support: the kernel's support over h (2 for Wendland); skin: the lists' skin (a length).
+    SoilWaterHalo(const Box<D>& domain, Real support, Real skin, double rebalance)
+        : halo_(domain, 0, rebalance), support_(support), skin_(skin) {}
+
+    // Collective, at the start. hLargest: this process's largest smoothing length
+    // of the first neighbourhood pass; W: every wall on entry, this process's on return.
+    void start(ParticleSet<D>& L, ParticleSet<D>& W, const Decomposition<D>* resumed, Real hLargest) {
+        if (resumed && resumed->haloWidth() > 0) {
+            halo_.setWidth(resumed->haloWidth());
+            hHalo_ = (resumed->haloWidth() - skin_) / support_;
+        } else {
+            widen(Pstream::max(hLargest));
+        }
+        halo_.start(L, W, resumed);
+    }
+
+    // Collective, after the drift (owned liquid only): whether every process
+    // plans its halo again this step. Then the liquid migrates, renumber()
+    // may reorder what this process owns, and W is its walls anew.
+    // hLargest: this process's largest h of this step's neighbourhood pass.
+    template <class Renumber>
+    bool plan(ParticleSet<D>& L, ParticleSet<D>& W, Real hLargest, bool renumberDue, Renumber&& renumber) {
+        const Real h = Pstream::max(hLargest);
+        const bool wider = h > hHalo_;
+        if (wider) widen(h);
+        const bool due = halo_.rebuildNeeded(L, W, renumberDue || wider, skin_);
+        if (due) halo_.redistribute(L, W, renumber);
+        return due;
+    }
+
+    void appendGhosts(ParticleSet<D>& L, const std::vector<std::string>& extra = {}) { halo_.appendGhosts(L, extra); }
+    void refreshGhosts(ParticleSet<D>& L) { halo_.refreshGhosts(L); }
+    void refreshValues(std::vector<Real>& a) { halo_.refreshValues(a); }
+    void refreshWalls(ParticleSet<D>& W) { halo_.refreshWalls(W); }
+    void dropGhosts(ParticleSet<D>& L) const { halo_.dropGhosts(L); }
+    void sumOverRanks(std::vector<Vec<D>>& f) const { halo_.sumOverRanks(f); }
+    ParticleSet<D>& allWalls() { return halo_.allWalls(); }
+    const std::vector<std::uint32_t>& wallIndex() const { return halo_.wallIndex(); }
+    const Decomposition<D>& decomposition() const { return halo_.decomposition(); }
+    const LiquidHalo<D>& liquidHalo() const { return halo_; }
+
+private:
+    void widen(Real h) {
+        hHalo_ = Real(1.25) * h;
+        halo_.setWidth(support_ * hHalo_ + skin_);
+    }
+
+    LiquidHalo<D> halo_;
+    Real support_, skin_;
+    Real hHalo_ = 0;  // the largest h the halo covers
+};
+
+}  // namespace sph
