@@ -5,7 +5,7 @@
 // parallel restart equals the uninterrupted parallel run byte for byte; and
 // bad parallel input stops with one clear message.
 #ifdef SPH_MPIEXEC
-#include "../solver/CaseFixture.hpp"
+#include "ParallelFixture.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -31,47 +31,6 @@ void makeCase(const TempDir& c, const ControlDict& cd, int nx, int ny, int nTank
     t.dp = dp, t.rho0 = rho0, t.c0 = c0, t.g = gAcc;
     t.nx = nx, t.ny = ny, t.nTank = nTank, t.nyWall = ny + 6, t.binary = true;
     writeTankCase(c, cd, schemes, t);
-}
-
-void decomposeInto(const TempDir& c, int n, const std::string& extra = "") {
-    c.write("system/decomposeParDict", header("decomposeParDict") + "numberOfSubdomains " + std::to_string(n) + ";\nmethod rcb;\n" + extra);
-}
-
-RunResult shell(const fs::path& dir, const std::string& cmd, const std::string& log) {
-    const std::string full = "cd '" + dir.string() + "' && " + cmd + " > '" + log + "' 2>&1";
-    const int status = std::system(full.c_str());
-    RunResult r;
-    r.exitCode = (status != -1 && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
-    r.output = fs::exists(dir / log) ? readBytes(dir / log) : std::string();
-    return r;
-}
-
-// mpirun as CI runs it (root in a container, 4 processes on 2 cores), one thread each.
-// In a sanitized build LeakSanitizer would report OpenMPI's own allocations
-// (its plugins are unloaded before the report, so no suppression can name
-// them): leak detection is off for these runs, the address checks are not.
-RunResult mpirun(const fs::path& dir, int n, const std::string& log, const std::string& app = "liquidSph") {
-    return shell(dir,
-                 "env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader OMP_NUM_THREADS=1 "
-                 "ASAN_OPTIONS=detect_leaks=0 '" SPH_MPIEXEC
-                 "' --oversubscribe -np " + std::to_string(n) + " '" SPH_BIN_DIR "/" + app + "' -parallel",
-                 log);
-}
-
-void requireOk(const RunResult& r, const std::string& what) {
-    INFO(what << ":\n" << r.output);
-    REQUIRE(r.exitCode == 0);
-}
-
-// The reconstructed liquid at a time, in id order.
-ParticleSet<2> liquidAt(const TempDir& c, const std::string& time) {
-    Particles<2> p;
-    readTimeFolder<2>((c / time).string(), p);
-    std::vector<std::uint32_t> order(p.liquid.size());
-    for (std::size_t k = 0; k < order.size(); ++k) order[k] = std::uint32_t(k);
-    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return p.liquid.id[a] < p.liquid.id[b]; });
-    p.liquid.permute(order);
-    return p.liquid;
 }
 
 Real front(const ParticleSet<2>& L) {
@@ -255,9 +214,9 @@ TEST_CASE("parallel input: clear errors for a wrong process count, a case not de
     const RunResult wrongCount = mpirun(c.path(), 3, "log.b");
     CHECK(wrongCount.exitCode != 0);
     CHECK_THAT(wrongCount.output, Contains("decomposed into 2 processor folders, mpirun started 3 processes"));
-    const RunResult soil = mpirun(c.path(), 2, "log.c", "soilWaterSph");
-    CHECK(soil.exitCode != 0);
-    CHECK_THAT(soil.output, Contains("only liquidSph runs in parallel"));
+    const RunResult seepage = mpirun(c.path(), 2, "log.c", "seepageSph");
+    CHECK(seepage.exitCode != 0);
+    CHECK_THAT(seepage.output, Contains("only liquidSph and soilWaterSph (a fixed skeleton) run in parallel"));
     CHECK(timeFolderNames(c / "processor0") == std::vector<std::string>{"0"});  // nothing written
 }
 #endif
