@@ -1,8 +1,10 @@
 #!/usr/bin/python3
-"""Parallel scaling of liquidSph -parallel (issue 17): benchmarks/run --parallel [--repeats=N].
+"""Parallel scaling of liquidSph and soilWaterSph -parallel (issue 17): benchmarks/run --parallel [--repeats=N].
 
-Strong scaling: the reference 2D dam break (20,000 liquid particles, 0.05 s) and
-the 3D dam break (0.04 s), each as the serial run with 1 thread, the parallel
+Strong scaling: the reference 2D dam break (20,000 liquid particles, 0.05 s),
+the 3D dam break (0.04 s) and, for soilWaterSph with a fixed skeleton, a water
+column over a porous bed (benchmarks/cases/porousBed: 3,200 liquid and 3,200
+soil particles, 0.1 s), each as the serial run with 1 thread, the parallel
 path on 1 process (its overhead), 2 processes of 1 thread each, and the serial
 run with 2 OpenMP threads (the same 2 cores shared the other way).
 Weak scaling: a still block of water, 1 process with N particles against 2
@@ -36,8 +38,8 @@ def decompose(case, n):
     bench.run([os.path.join(bench.BIN, "decomposeCase"), "-case", case, "-time", "0"])
 
 
-def solve_parallel(case, n):
-    """liquidSph -parallel on n processes of 1 thread each; the same figures as bench.solve."""
+def solve_parallel(case, n, solver="liquidSph"):
+    """<solver> -parallel on n processes of 1 thread each; the same figures as bench.solve."""
     for d in os.listdir(case):
         if d[0].isdigit() and d != "0":
             shutil.rmtree(os.path.join(case, d))
@@ -45,13 +47,13 @@ def solve_parallel(case, n):
     shutil.rmtree(os.path.join(case, "VTK"), ignore_errors=True)
     shutil.rmtree(os.path.join(case, "postProcessing"), ignore_errors=True)
     env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    cmd = [MPIRUN, "--oversubscribe", "--bind-to", "none", "-np", str(n), os.path.join(bench.BIN, "liquidSph"), "-parallel",
+    cmd = [MPIRUN, "--oversubscribe", "--bind-to", "none", "-np", str(n), os.path.join(bench.BIN, solver), "-parallel",
            "-case", case]
     r = subprocess.run(cmd, env=env, capture_output=True, text=True)
     if r.returncode != 0:
         sys.exit(f"parallel benchmark failed: {' '.join(cmd)}\n{r.stdout[-2000:]}\n{r.stderr[-2000:]}")
     log = r.stdout
-    open(os.path.join(case, f"log.liquidSph.np{n}"), "w").write(log)
+    open(os.path.join(case, f"log.{solver}.np{n}"), "w").write(log)
     return bench.parse_log(log)
 
 
@@ -111,6 +113,7 @@ def main(reps):
     d3 = bench.prepare("parallelDamBreak3D", os.path.join(bench.ROOT, "tutorials/liquidSph/damBreak3D"),
                        [("system/controlDict", "endTime", "0.04"), ("system/controlDict", "writeInterval", "0.04"),
                         ("system/controlDict", "functions", "{}")])
+    bed = bench.prepare("parallelPorousBed", os.path.join(bench.ROOT, "benchmarks/cases/porousBed"), [])
     blocks = {}
     for n, width in ((1, 0.5), (2, 1.0)):
         blocks[n] = bench.prepare(f"parallelBlock{n}", os.path.join(bench.ROOT, "tutorials/liquidSph/hydrostaticTank"),
@@ -120,11 +123,11 @@ def main(reps):
                                    ("system/controlDict", "endTime", "0.006"), ("system/controlDict", "writeInterval", "0.006"),
                                    ("system/controlDict", "writeFormat", "binary"), ("system/controlDict", "functions", "{}")])
     runs = {}
-    for name, case in (("2D", ref), ("3D", d3)):
-        runs[f"{name} serial 1 thread"] = lambda case=case: bench.solve(case, 1)
-        runs[f"{name} 1 process"] = lambda case=case: solve_parallel(case, 1)
-        runs[f"{name} 2 processes"] = lambda case=case: solve_parallel(case, 2)
-        runs[f"{name} serial 2 threads"] = lambda case=case: bench.solve(case, 2)
+    for name, case, solver in (("2D", ref, "liquidSph"), ("3D", d3, "liquidSph"), ("soil 2D", bed, "soilWaterSph")):
+        runs[f"{name} serial 1 thread"] = lambda case=case, solver=solver: bench.solve(case, 1, solver)
+        runs[f"{name} 1 process"] = lambda case=case, solver=solver: solve_parallel(case, 1, solver)
+        runs[f"{name} 2 processes"] = lambda case=case, solver=solver: solve_parallel(case, 2, solver)
+        runs[f"{name} serial 2 threads"] = lambda case=case, solver=solver: bench.solve(case, 2, solver)
     runs["block N, 1 process"] = lambda: solve_parallel(blocks[1], 1)
     runs["block 2N, 2 processes"] = lambda: solve_parallel(blocks[2], 2)
     g = bench.interleaved(runs, reps)
@@ -133,7 +136,7 @@ def main(reps):
         return bench.paired(g[a], g[b], lambda x, y: x["particle_steps_per_s"] / y["particle_steps_per_s"])
 
     ratios = []
-    for name in ("2D", "3D"):
+    for name in ("2D", "3D", "soil 2D"):
         ratios += [(f"{name}: the parallel path on 1 process against the serial run (1 thread)", ratio(f"{name} 1 process", f"{name} serial 1 thread")),
                    (f"{name}: strong scaling, 2 processes against 1 (speed-up; efficiency = half of it)", ratio(f"{name} 2 processes", f"{name} 1 process")),
                    (f"{name}: 2 processes against 2 OpenMP threads", ratio(f"{name} 2 processes", f"{name} serial 2 threads"))]
@@ -146,7 +149,7 @@ def main(reps):
             m = bench.median_run(v)
             w.writerow({"configuration": k, "runs": len(v), **{f: m[f] for f in fields[2:]}})
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=bench.ROOT, capture_output=True, text=True).stdout.strip()
-    lines = ["# Parallel scaling (liquidSph -parallel)", "",
+    lines = ["# Parallel scaling (liquidSph and soilWaterSph -parallel)", "",
              f"Generated by `benchmarks/run --parallel` on {datetime.date.today()}, commit `{commit}`, {os.cpu_count()} cores; "
              f"load average {bench.LOAD_AT_START} at the start. OpenMPI over shared memory, 1 OpenMP thread per process;",
              f"each configuration ran {reps} times, all interleaved; throughput is the master's compute phases (the halo's",

@@ -66,6 +66,11 @@ public:
         std::ostringstream o;
         o << "Neighbour list: " << liqList_.builds() << " builds (skin " << s_.neighbourSkin << " of the support), "
           << fixedBuilds_ << " of the solid and wall neighbours\n";
+        if (halo_) {
+            const auto& h = halo_->liquidHalo();
+            o << "Halo (the master's, at the end): " << h.owned() << " own liquid particles, " << h.ghosts() << " ghosts from "
+              << h.peers() << " neighbouring subdomains; " << h.rebalances() << " rebalances; width " << h.width() << " m\n";
+        }
         return o.str();
     }
 
