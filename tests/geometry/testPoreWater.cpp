@@ -176,6 +176,21 @@ TEST_CASE("pore water spread: the pore lattice is at most maxPoreSpacing dp apar
     const auto [s4, m4] = poreLattice(0.05, " maxPoreSpacing 4;");
     CHECK(s4 == Approx(4 * dp).epsilon(1e-9));
     CHECK(m4 == Approx(0.05 * rho0 * 16 * dp * dp).epsilon(1e-12));
+    // In 3D the default is 1.5 dp: the gaps of a square lattice of pores are
+    // deeper than a row's, and at 2 dp the free water sank into them (issue 12).
+    for (Real n : {0.05, 0.12, 0.2}) {
+        INFO("3D, n = " << n);
+        const Real w3 = 12 * dp;
+        const auto r = soilUnderWater<3>(n, w3, w3, false, true);
+        std::vector<Real> xs;
+        for (std::size_t k = 0; k < r.particles.liquid.size(); ++k) {
+            const auto& x = r.particles.liquid.x[k];
+            if (inBox<3>(x, w3, w3) && std::find_if(xs.begin(), xs.end(), [&](Real v) { return std::abs(v - x[0]) < 1e-9; }) == xs.end())
+                xs.push_back(x[0]);
+        }
+        CHECK(w3 / Real(xs.size()) == Approx(w3 / std::round(12 * std::max(std::cbrt(n), Real(1) / Real(1.5)))).epsilon(1e-9));
+        CHECK(w3 / Real(xs.size()) <= 1.5 * dp * (1 + 1e-12));
+    }
 }
 
 TEST_CASE("pore water spread: a wrong maxPoreSpacing names the entry", "[geometry][soil][input]") {

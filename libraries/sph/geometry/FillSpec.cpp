@@ -52,6 +52,7 @@ RegionSpec readRegion(const Dictionary& r, const std::string& name, int dim) {
         if (s.phase != Phase::liquid) r.fail("poreWater", "is only for liquid regions");
         s.spreadPoreWater = r.getWord("poreWater", {"lattice", "spread"}) == "spread";
     }
+    s.maxPoreSpacing = dim == 3 ? 1.5 : 2;
     if (r.found("maxPoreSpacing")) {
         if (!s.spreadPoreWater) r.fail("maxPoreSpacing", "needs poreWater spread");
         s.maxPoreSpacing = r.get<double>("maxPoreSpacing");

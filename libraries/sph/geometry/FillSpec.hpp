@@ -30,6 +30,8 @@ struct RegionSpec {
     // spread only: the stretched lattice's spacing is capped at this many dp, and
     // below n = maxPoreSpacing^-D its particles are lighter (mass n rho spacing^D).
     // A coarser pore lattice lets the free water sink into its gaps (issue 12).
+    // Default 2 in 2D, 1.5 in 3D (docs/theory.md: the gaps of a square lattice
+    // of pores are deeper than those of a row).
     Real maxPoreSpacing = 2;
     // liquid only, where it shares points with soil: the share of the pores it
     // fills (1: saturated). Below 1 the soil is moist: the pore water is
