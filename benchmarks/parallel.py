@@ -3,8 +3,8 @@
 
 Strong scaling: the reference 2D dam break (20,000 liquid particles, 0.05 s),
 the 3D dam break (0.04 s) and, for soilWaterSph with a fixed skeleton, a water
-column over a porous bed (benchmarks/cases/porousBed: 3,200 liquid and 3,200
-soil particles, 0.1 s), each as the serial run with 1 thread, the parallel
+column over a porous bed (tutorials/soilWaterSph/porousBedParallel: 3,200
+liquid and 3,200 soil particles, its first 0.1 s), each as the serial run with 1 thread, the parallel
 path on 1 process (its overhead), 2 processes of 1 thread each, and the serial
 run with 2 OpenMP threads (the same 2 cores shared the other way).
 Weak scaling: a still block of water, 1 process with N particles against 2
@@ -113,7 +113,9 @@ def main(reps):
     d3 = bench.prepare("parallelDamBreak3D", os.path.join(bench.ROOT, "tutorials/liquidSph/damBreak3D"),
                        [("system/controlDict", "endTime", "0.04"), ("system/controlDict", "writeInterval", "0.04"),
                         ("system/controlDict", "functions", "{}")])
-    bed = bench.prepare("parallelPorousBed", os.path.join(bench.ROOT, "benchmarks/cases/porousBed"), [])
+    bed = bench.prepare("parallelPorousBed", os.path.join(bench.ROOT, "tutorials/soilWaterSph/porousBedParallel"),
+                        [("system/controlDict", "endTime", "0.1"), ("system/controlDict", "writeInterval", "0.1"),
+                         ("system/controlDict", "functions", "{}")])
     blocks = {}
     for n, width in ((1, 0.5), (2, 1.0)):
         blocks[n] = bench.prepare(f"parallelBlock{n}", os.path.join(bench.ROOT, "tutorials/liquidSph/hydrostaticTank"),

@@ -1,12 +1,16 @@
 #!/usr/bin/python3
-"""The serial and the parallel dam break's surge fronts (postProcessing/front),
-sample by sample, and their run times. Exits 1 when the fronts differ by more
-than 0.5 % anywhere or the parallel run lost or duplicated a particle."""
+"""compareFronts.py [TUTORIAL]: a parallel tutorial's serial and parallel surge
+fronts (serial/ and parallel/, postProcessing/front), sample by sample, and
+their run times; TUTORIAL is the tutorial's folder (default: the current one),
+the solver the one whose log the parallel run wrote. Exits 1 when the fronts
+differ by more than 0.5 % anywhere or the parallel run lost a particle.
+Used by liquidSph/damBreakParallel and soilWaterSph/porousBedParallel."""
+import glob
 import os
 import re
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
+HERE = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.getcwd())
 
 
 def fronts(case):
@@ -16,8 +20,15 @@ def fronts(case):
     return [tuple(map(float, l.split()[:2])) for l in open(path) if l.strip() and not l.startswith("#")]
 
 
+def solver_log(case):
+    logs = [p for p in glob.glob(os.path.join(HERE, case, "log.*")) if os.path.basename(p).split(".")[1] in ("liquidSph", "soilWaterSph")]
+    if len(logs) != 1:
+        sys.exit(f"compareFronts.py: expected one solver log in {os.path.join(HERE, case)}, found {len(logs)} (run ./Allrun)")
+    return logs[0]
+
+
 def log_value(case, pattern):
-    text = open(os.path.join(HERE, case, "log.liquidSph")).read()
+    text = open(solver_log(case)).read()
     found = re.findall(pattern, text)
     return found[-1] if found else None
 
