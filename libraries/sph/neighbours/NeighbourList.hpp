@@ -51,6 +51,53 @@ public:
         }
     }
 
+    // Makes the list symmetric for the rows below `rows`: where row i holds j,
+    // row j (j < rows) holds i too, with the opposite image; rows from `rows`
+    // on end empty (a parallel run's ghosts, which are only searched from).
+    // Built for each particle's own support, a pair within the larger of the
+    // two is then in both rows, so a pair loop that tests (h_i + h_j)/2 sees
+    // every pair it needs without a list radius set by the largest h of all
+    // (which listed 2.7 times the pairs the loops used in a 3D soil at
+    // n = 0.12). Rows stay in index order (sortByIndex), so sums do not depend
+    // on which side found a pair. Call after sortByIndex.
+    void symmetrize(std::size_t rows) {
+        const std::size_t N = count_.size();
+        rows = std::min(rows, N);
+        struct Add { std::uint32_t row, j; std::uint8_t image; };
+        std::vector<Add> add;
+#pragma omp parallel
+        {
+            std::vector<Add> mine;
+#pragma omp for schedule(static) nowait
+            for (long li = 0; li < long(N); ++li) {
+                const std::uint32_t i = std::uint32_t(li);
+                for (std::uint32_t a = 0; a < count_[i]; ++a) {
+                    const std::uint32_t j = j_[start_[i] + a];
+                    if (j >= rows) continue;
+                    const std::uint8_t back = image_.empty() ? PeriodicImages<D>::zero : PeriodicImages<D>::opposite(image_[start_[i] + a]);
+                    if (!holds(j, i, back)) mine.push_back({j, i, back});
+                }
+            }
+#pragma omp critical
+            add.insert(add.end(), mine.begin(), mine.end());
+        }
+        std::vector<std::uint32_t> extra(N, 0);
+        for (const auto& e : add) ++extra[e.row];
+        std::uint32_t need = 0;
+        for (std::size_t k = 0; k < rows; ++k) need = std::max(need, count_[k] + extra[k]);
+        if (need > cap_) grow(need);
+        for (const auto& e : add) {
+            const std::size_t at = start_[e.row] + count_[e.row]++;
+            j_[at] = e.j;
+            if (!image_.empty()) image_[at] = e.image;
+        }
+        for (std::size_t k = rows; k < N; ++k) count_[k] = 0;
+        sortByIndex();
+        double total = 0;
+        for (std::size_t k = 0; k < N; ++k) total += count_[k];
+        total_ = total;
+    }
+
     // The particles were renumbered (new particle k is old particle order[k],
     // positions unchanged): the rows move with them and the neighbours take
     // their new numbers, in index order again. The list stays the one built,
@@ -165,6 +212,31 @@ public:
     }
 
 private:
+    // Whether row r holds neighbour j with this image (rows in index order).
+    bool holds(std::uint32_t r, std::uint32_t j, std::uint8_t image) const {
+        const std::uint32_t* b = &j_[start_[r]];
+        const std::uint32_t* e = b + count_[r];
+        for (const std::uint32_t* it = std::lower_bound(b, e, j); it != e && *it == j; ++it)
+            if (image_.empty() || image_[start_[r] + std::size_t(it - b)] == image) return true;
+        return false;
+    }
+    // Wider rows (fixed stride cap + 1), the entries kept.
+    void grow(std::uint32_t need) {
+        const std::size_t N = count_.size();
+        std::uint32_t cap = cap_;
+        while (cap < need) cap *= 2;
+        std::vector<std::uint32_t> j(N * (cap + 1));
+        std::vector<std::uint8_t> im(image_.empty() ? 0 : N * (cap + 1));
+        for (std::size_t k = 0; k < N; ++k) {
+            std::copy_n(&j_[start_[k]], count_[k], &j[k * (cap + 1)]);
+            if (!im.empty()) std::copy_n(&image_[start_[k]], count_[k], &im[k * (cap + 1)]);
+        }
+        j_.swap(j);
+        image_.swap(im);
+        cap_ = cap;
+        for (std::size_t k = 0; k <= N; ++k) start_[k] = k * (cap_ + 1);
+    }
+
     template <class RadiusOf>
     void fill(const std::vector<Vec<D>>& x, const CellList<D>& cells, RadiusOf&& radiusOf) {
         const Box<D>& box = cells.box();

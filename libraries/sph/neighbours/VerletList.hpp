@@ -63,15 +63,22 @@ public:
     const CellList<D>& cells() const { return cells_; }
     Real radius() const { return r_ + skin_; }
 
-    // Per-particle radii (adaptive h; the cells then sized for the base radius
-    // plus the skin, see setGrid): lists each i's neighbours within radiusOf(i)
-    // + skin at the build. The list holds while 2 max|dx| + max_i (radius_i now
-    // - radius_i at the build) <= skin. The pairs are not selected: the loops
-    // test each pair's own support.
+    // Per-particle radii, each particle's own support (adaptive h; the cells
+    // sized for the base radius plus the skin, see setGrid): lists each pair
+    // within the larger of its two radii plus the skin, in both rows
+    // (NeighbourList::symmetrize), for the rows below `rows`; the others
+    // (ghosts) are searched from and end empty. The pairs are not selected: a
+    // pair loop tests its own (h_i + h_j)/2 support, and sees every pair. The
+    // list holds while 2 max|dx| + max_i (radius_i now - radius_i at the build)
+    // <= skin: a pair now within the larger radius was within that radius at
+    // the build plus the skin.
     template <class RadiusOf>
-    bool update(const std::vector<Vec<D>>& x, RadiusOf&& radiusOf, bool force) {
+    bool updateSymmetric(const std::vector<Vec<D>>& x, RadiusOf&& ownRadius, std::size_t rows, bool force) {
         perParticle_ = true;
-        return rebuildIfNeeded(x, radiusOf, force);
+        symmetricRows_ = rows;
+        const bool rebuilt = rebuildIfNeeded(x, ownRadius, force || rows != rows0_);
+        rows0_ = rows;
+        return rebuilt;
     }
 
     template <class F>
@@ -111,6 +118,7 @@ private:
         const Real skin = skin_;
         wide_.build(x, cells_, [&](std::size_t i) { return radius0_[i] + skin; });
         wide_.sortByIndex();
+        if (symmetricRows_ != std::size_t(-1)) wide_.symmetrize(symmetricRows_);
         x0_ = x;
         ++builds_;
         return true;
@@ -123,6 +131,7 @@ private:
     std::vector<Real> radius0_;  // per-particle radii at the last build
     Real skin_ = 0, r_ = 0;
     bool perParticle_ = false;
+    std::size_t symmetricRows_ = std::size_t(-1), rows0_ = std::size_t(-1);  // updateSymmetric's rows (-1: not symmetric)
     long builds_ = 0;
     double pairSum_ = 0, particleSteps_ = 0;
 };

@@ -430,14 +430,13 @@ private:
         }
         {
             // One Verlet list for the liquid-liquid loops (water content,
-            // continuity, forces); each pair still checks its own (h_i + h_j)/2.
+            // continuity, forces); each pair still checks its own (h_i + h_j)/2,
+            // and is listed for the larger of its two supports (symmetric).
             // A planned halo has new ghosts and numbers: every list anew. Ghosts have no rows.
             const bool planned = haloPlanned_;
             haloPlanned_ = false;
-            const Real hm = hMax_, none = -s_.neighbourSkin * K::supportFactor * h0_;
-            const std::size_t rows = L.rows();
-            liqList_.update(L.x, [&](std::size_t i) { return i < rows ? K::supportFactor * Real(0.5) * (w_.h[i] + hm) : none; },
-                            unfollowed || !reorder || planned);
+            liqList_.updateSymmetric(L.x, [&](std::size_t i) { return K::supportFactor * w_.h[i]; }, L.rows(),
+                                     unfollowed || !reorder || planned);
             updateFixedNeighbours(p, !reorder || planned);
         }
     }
