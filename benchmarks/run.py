@@ -198,7 +198,20 @@ def main(full, reps):
     mixerCount = prepare("damBreakMixerCount", os.path.join(ROOT, "benchmarks/cases/damBreakReference"),
                          [("system/fillDict", "dp", "0.02"), ("system/controlDict", "endTime", "0.1"),
                           ("system/controlDict", "writeInterval", "0.1")])
+    # A 3D saturated soil at low porosity (the waterContent box in 3D, n = 0.12):
+    # spread pore water 1.5 dp apart under free water, an adaptive h that varies
+    # 1.8 times between them (the water's list, issue 17).
+    soil3D = prepare("soil3DLowPorosity", os.path.join(ROOT, "tutorials/soilWaterSph/waterContent"),
+                     [("system/fillDict", "dimension", "3"), ("system/fillDict", "regions/floor/min", "(0 -0.02 0)"),
+                      ("system/fillDict", "regions/floor/max", "(0.04 0 0.04)"), ("system/fillDict", "regions/soil/min", "(0 0 0)"),
+                      ("system/fillDict", "regions/soil/max", "(0.04 0.08 0.04)"), ("system/fillDict", "regions/water/min", "(0 0 0)"),
+                      ("system/fillDict", "regions/water/max", "(0.04 0.16 0.04)"), ("system/fillDict", "regions/soil/porosity", "0.12"),
+                      ("constant/soilProperties", "waterContent/thetaS", "0.12"), ("constant/domain", "min", "(0 -0.02 0)"),
+                      ("constant/domain", "max", "(0.04 0.3 0.04)"), ("constant/domain", "periodic", "(x z)"),
+                      ("constant/g", "value", "(0 -9.81 0)"), ("system/controlDict", "endTime", "0.05"),
+                      ("system/controlDict", "writeInterval", "0.05"), ("system/controlDict", "functions", "{}")])
     runs = {"liquidSph 2": lambda: solve(ref, 2), "soilWaterSph liquid": lambda: solve(ref, 2, "soilWaterSph"),
+            "soil 3D low porosity": lambda: solve(soil3D, 2, "soilWaterSph"),
             "fixed skeleton": lambda: solve(withSoil, 2, "soilWaterSph"), "no soil": lambda: solve(noSoil, 2, "soilWaterSph"),
             "moving skeleton": lambda: solve(mobile, 2, "soilWaterSph"),
             "stirred tank": lambda: solve(mixer, 2), "dam break same count": lambda: solve(same, 2),
@@ -208,6 +221,7 @@ def main(full, reps):
     rows += [("damBreakReference 2D in soilWaterSph", 2, 2, "soilWaterSph liquid"),
              ("saturated soil layer (fixed skeleton)", 2, 2, "fixed skeleton"), ("same liquid without soil", 2, 2, "no soil"),
              ("saturated soil layer (moving skeleton)", 2, 2, "moving skeleton"),
+             ("saturated soil 3D, n = 0.12 (spread pore water)", 3, 2, "soil 3D low porosity"),
              ("stirred tank 2D (rotating paddle)", 2, 2, "stirred tank"),
              ("dam break 2D, the stirred tank's particle count", 2, 2, "dam break same count"),
              ("paddle mixer 2D (moving soil and water, two shafts)", 2, 2, "soil mixer"),
