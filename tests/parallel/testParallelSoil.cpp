@@ -4,8 +4,9 @@
 // duplicates no liquid, soil or wall particle and agrees with the serial run
 // (front within 0.5 %, every pressure within 0.1 % of rho0 g H); absorption
 // with suction (the waterAbsorption tutorial) keeps its front and its water
-// content; a restart equals the uninterrupted run byte for byte; and what has
-// no parallel path yet (a moving soil, the outflow buffer) stops clearly.
+// content; a restart equals the uninterrupted run byte for byte; a case
+// without soil runs as liquidSph -parallel does; and what has no parallel
+// path yet (a moving soil, the outflow buffer) stops clearly.
 #ifdef SPH_MPIEXEC
 #include "ParallelFixture.hpp"
 
@@ -190,6 +191,43 @@ TEST_CASE("parallel soil restart: stopped and restarted equals the uninterrupted
                 const std::string rel = "processor" + std::to_string(q) + "/" + t + "/" + f;
                 INFO(rel);
                 CHECK(full.read(rel) == split.read(rel));
+            }
+}
+
+TEST_CASE("parallel soilWaterSph without soil runs the liquid model: the processor folders of liquidSph -parallel, byte for byte",
+          "[parallel][mpi][soil]") {
+    ControlDict cd;
+    cd.endTime = 0.2;
+    cd.writeInterval = 0.1;
+    cd.writeFormat = "binary";
+    TempDir liquid("par-nosoil-liquidSph"), soil("par-nosoil-soilWaterSph");
+    makeBedCase(liquid, cd);
+    // The water alone in the bed's tank: no soil region, the liquid's own schemes.
+    liquid.write("system/fillDict", header("fillDict") +
+                                        "dimension 2;\ndp 0.005;\nregions\n{\n"
+                                        "    tank { shape box; min (0 0); max (0.4 0.3); phase wall; mode wallLayers; open (ymax); }\n"
+                                        "    water { shape box; min (0 0); max (0.1 0.2); phase liquid; mode fill; hydrostatic yes; }\n}\n");
+    liquid.write("system/sphSchemes", header("sphSchemes") +
+                                          "kernel WendlandC2;\nsmoothingLength 1.5;\ndensityMethod continuity;\n"
+                                          "densityDiffusion { type Fourtakas; delta 0.1; }\nviscosity { type laminarArtificial; alpha 0.02; }\n");
+    fs::remove_all(liquid / "0");
+    requireOk(shell(liquid.path(), "'" SPH_BIN_DIR "/sphFill'", "log.sphFill"), "sphFill");
+    REQUIRE(!fs::exists(liquid / "0" / "solid"));
+    copyCase(liquid, soil);
+    for (const TempDir* d : {&liquid, &soil}) {
+        decomposeInto(*d, 2);
+        requireOk(shell(d->path(), "'" SPH_BIN_DIR "/decomposeCase'", "log.decomposeCase"), "decomposeCase");
+    }
+    requireOk(mpirun(liquid.path(), 2, "log.liquidSph"), "liquidSph -parallel");
+    const RunResult run = mpirun(soil.path(), 2, "log.soilWaterSph", "soilWaterSph");
+    requireOk(run, "soilWaterSph -parallel");
+    CHECK_THAT(run.output, Contains("No solid particles: running the liquid model"));
+    for (const char* t : {"0.1", "0.2"})
+        for (int q = 0; q < 2; ++q)
+            for (const char* f : {"liquid", "wall", "decomposition"}) {
+                const std::string rel = "processor" + std::to_string(q) + "/" + t + "/" + f;
+                INFO(rel);
+                CHECK(liquid.read(rel) == soil.read(rel));
             }
 }
 
