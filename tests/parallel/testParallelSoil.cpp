@@ -25,17 +25,19 @@ constexpr Real rho0 = 1000, gAcc = 9.81, columnHeight = 0.2;
 
 // A tank 0.4 m wide with a porous bed 0.05 m deep (n 0.4, K 1e-2 m/s) and a
 // water column 0.1 m wide, 0.2 m high at its left (the bed under it saturated).
-void makeBedCase(const TempDir& c, const ControlDict& cd) {
+// Without soil: the water alone in the same tank, with the liquid's own schemes.
+void makeBedCase(const TempDir& c, const ControlDict& cd, bool withSoil = true) {
     c.write("system/controlDict", cd.text());
     c.write("system/sphSchemes", header("sphSchemes") +
                                      "kernel WendlandC2;\nsmoothingLength 1.5;\ndensityMethod continuity;\n"
-                                     "densityDiffusion { type Fourtakas; delta 0.1; }\nviscosity { type laminarArtificial; alpha 0.02; }\n"
-                                     "pressureGradient volume;\nreorderInterval 20;\n");
+                                     "densityDiffusion { type Fourtakas; delta 0.1; }\nviscosity { type laminarArtificial; alpha 0.02; }\n" +
+                                     (withSoil ? "pressureGradient volume;\nreorderInterval 20;\n" : ""));
     c.write("system/fillDict", header("fillDict") +
                                    "dimension 2;\ndp 0.005;\nregions\n{\n"
-                                   "    tank { shape box; min (0 0); max (0.4 0.3); phase wall; mode wallLayers; open (ymax); }\n"
-                                   "    soil { shape box; min (0 0); max (0.4 0.05); phase solid; mode fill; porosity 0.4; "
-                                   "soilDensity 2650; hydraulicConductivity 1e-2; }\n"
+                                   "    tank { shape box; min (0 0); max (0.4 0.3); phase wall; mode wallLayers; open (ymax); }\n" +
+                                   (withSoil ? "    soil { shape box; min (0 0); max (0.4 0.05); phase solid; mode fill; porosity 0.4; "
+                                               "soilDensity 2650; hydraulicConductivity 1e-2; }\n"
+                                             : "") +
                                    "    water { shape box; min (0 0); max (0.1 0.2); phase liquid; mode fill; hydrostatic yes; }\n}\n");
     c.write("constant/liquidProperties", liquidProperties(rho0, 1e-3, 20));
     c.write("constant/g", gravity(0, -gAcc));
@@ -201,17 +203,7 @@ TEST_CASE("parallel soilWaterSph without soil runs the liquid model: the process
     cd.writeInterval = 0.1;
     cd.writeFormat = "binary";
     TempDir liquid("par-nosoil-liquidSph"), soil("par-nosoil-soilWaterSph");
-    makeBedCase(liquid, cd);
-    // The water alone in the bed's tank: no soil region, the liquid's own schemes.
-    liquid.write("system/fillDict", header("fillDict") +
-                                        "dimension 2;\ndp 0.005;\nregions\n{\n"
-                                        "    tank { shape box; min (0 0); max (0.4 0.3); phase wall; mode wallLayers; open (ymax); }\n"
-                                        "    water { shape box; min (0 0); max (0.1 0.2); phase liquid; mode fill; hydrostatic yes; }\n}\n");
-    liquid.write("system/sphSchemes", header("sphSchemes") +
-                                          "kernel WendlandC2;\nsmoothingLength 1.5;\ndensityMethod continuity;\n"
-                                          "densityDiffusion { type Fourtakas; delta 0.1; }\nviscosity { type laminarArtificial; alpha 0.02; }\n");
-    fs::remove_all(liquid / "0");
-    requireOk(shell(liquid.path(), "'" SPH_BIN_DIR "/sphFill'", "log.sphFill"), "sphFill");
+    makeBedCase(liquid, cd, false);
     REQUIRE(!fs::exists(liquid / "0" / "solid"));
     copyCase(liquid, soil);
     for (const TempDir* d : {&liquid, &soil}) {
