@@ -6,7 +6,7 @@
 // with suction (the waterAbsorption tutorial) keeps its front and its water
 // content; a restart equals the uninterrupted run byte for byte; a case
 // without soil runs as liquidSph -parallel does; and what has no parallel
-// path yet (a moving soil, the outflow buffer) stops clearly.
+// path yet (water in a moving soil, the outflow buffer) stops clearly.
 #ifdef SPH_MPIEXEC
 #include "ParallelFixture.hpp"
 
@@ -223,7 +223,7 @@ TEST_CASE("parallel soilWaterSph without soil runs the liquid model: the process
             }
 }
 
-TEST_CASE("parallel soil input: a moving soil and the outflow buffer stop with a clear error, nothing written", "[parallel][mpi][soil][input]") {
+TEST_CASE("parallel soil input: water in a moving soil and the outflow buffer stop with a clear error, nothing written", "[parallel][mpi][soil][input]") {
     ControlDict cd;
     cd.application = "soilWaterSph";
     cd.endTime = 0.01;
@@ -236,7 +236,7 @@ TEST_CASE("parallel soil input: a moving soil and the outflow buffer stop with a
                                            "constitutiveLaw { type DruckerPrager; E 1e6; nu 0.3; phi 30; c 0; }\n");
     const RunResult moving = mpirun(c.path(), 2, "log.a", "soilWaterSph");
     CHECK(moving.exitCode != 0);
-    CHECK_THAT(moving.output, Contains("soilProperties:4") && Contains("a moving soil (skeleton elastoplastic) does not run in parallel yet"));
+    CHECK_THAT(moving.output, Contains("soilProperties:4") && Contains("water in a moving soil") && Contains("does not run in parallel yet"));
     c.write("constant/soilProperties", header("soilProperties") + "model improved;\nadaptiveSmoothing yes;\n");
     c.write("constant/domain", header("domain") + "min (-0.05 -0.05);\nmax (0.45 0.4);\noutflow (ymin);\noutflowBuffer 0.02;\n");
     const RunResult buffer = mpirun(c.path(), 2, "log.b", "soilWaterSph");

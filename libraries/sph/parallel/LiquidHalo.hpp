@@ -23,6 +23,10 @@
 // saved with the processor folders with the decomposition itself, so that a
 // restart plans the same lists and rebuilds at the same steps as a run that
 // did not stop: the results are the same, bit for bit.
+//
+// The halo serves the phase that is decomposed: the liquid, or a dry moving
+// soil (GranularModel, whose walls' soil state needs a wider halo, see
+// SoilHalo.hpp). Its particles come whole to startWhole().
 #include "sph/parallel/Decomposition.hpp"
 #include "sph/parallel/ParticleBuffer.hpp"
 #include "sph/parallel/Pstream.hpp"
@@ -38,7 +42,8 @@ namespace sph {
 template <int D>
 class LiquidHalo {
 public:
-    LiquidHalo(const Box<D>& domain, Real width, double rebalance) : dec_(domain), width_(width), rebalance_(rebalance) {}
+    LiquidHalo(const Box<D>& domain, Real width, double rebalance, Phase phase = Phase::liquid)
+        : dec_(domain), width_(width), rebalance_(rebalance), phase_(phase) {}
 
     const Decomposition<D>& decomposition() const { return dec_; }
     // Names of the fields that hold the positions of the last plan.
@@ -63,6 +68,28 @@ public:
         migrate(L);
         nOwned_ = L.size();
         plan(L, W, false);
+    }
+    // Collective, at the start, for a set that every process holds whole, in
+    // the same order (replicated: a moving soil, whose start is computed on
+    // the whole set, as a serial run's): each process keeps what its box
+    // holds; a restart (`resumed`), what it owned at the last plan, which its
+    // plan position says. W as for start().
+    void startWhole(ParticleSet<D>& L, ParticleSet<D>& W, const Decomposition<D>* resumed) {
+        allWalls_ = W;
+        const bool fromFields = resumed && hasPlanFields(L) && hasPlanFields(W);
+        if (fromFields) {
+            dec_ = *resumed;
+        } else {
+            const Real saved = dec_.haloWidth();
+            dec_ = Decomposition<D>(L.x, Pstream::nProcs(), dec_.domain());
+            dec_.setHaloWidth(saved);
+        }
+        std::vector<char> drop(L.size(), 0);
+        for (std::size_t i = 0; i < L.size(); ++i)
+            drop[i] = dec_.owner(fromFields ? planPosition(L, i) : L.x[i]) != Pstream::rank();
+        L.erase(drop);
+        nOwned_ = L.size();
+        plan(L, W, fromFields);
     }
     // Every wall, in the same order on every process (moving walls: place them at the step's time first).
     ParticleSet<D>& allWalls() { return allWalls_; }
@@ -90,8 +117,8 @@ public:
             if (most > (1 + rebalance_) * total / double(counts.size())) {
                 decompose(L);
                 ++rebalances_;
-                std::cout << "Rebalanced: the largest subdomain held " << most << " of " << total
-                          << " liquid particles; decomposed again\n";
+                std::cout << "Rebalanced: the largest subdomain held " << long(most) << " of " << long(total)
+                          << " " << phaseName(phase_) << " particles; decomposed again\n";
             }
         }
         migrate(L);
@@ -111,7 +138,7 @@ public:
         const auto in = Pstream::comm().exchange(peers_, out);
         recvCount_.assign(peers_.size(), 0);
         for (std::size_t k = 0; k < peers_.size(); ++k) {
-            const ParticleSet<D> g = unpackParticles<D>(in[k], Phase::liquid);
+            const ParticleSet<D> g = unpackParticles<D>(in[k], phase_);
             recvCount_[k] = g.size();
             L.append(g);
         }
@@ -129,17 +156,19 @@ public:
         }
     }
     // Collective: the ghosts' values of a per-particle array (owned entries
-    // first, then the ghosts, as appended) from their owners.
-    void refreshValues(std::vector<Real>& a) {
+    // first, then the ghosts, as appended) from their owners; `per` values a
+    // particle (particle i's at per i ... per i + per - 1).
+    void refreshValues(std::vector<Real>& a, std::size_t per = 1) {
         std::vector<Bytes> out(peers_.size());
         for (std::size_t k = 0; k < peers_.size(); ++k)
-            for (auto i : send_[k]) buffer::put(out[k], a[i]);
+            for (auto i : send_[k])
+                for (std::size_t c = 0; c < per; ++c) buffer::put(out[k], a[per * i + c]);
         const auto in = Pstream::comm().exchange(peers_, out);
-        std::size_t at = nOwned_;
+        std::size_t at = per * nOwned_;
         for (std::size_t k = 0; k < peers_.size(); ++k) {
-            if (in[k].size() != recvCount_[k] * sizeof(Real)) throw std::runtime_error("ghost refresh: size mismatch");
+            if (in[k].size() != per * recvCount_[k] * sizeof(Real)) throw std::runtime_error("ghost refresh: size mismatch");
             buffer::Reader r(in[k]);
-            for (std::size_t n = 0; n < recvCount_[k]; ++n) a[at++] = r.get<Real>();
+            for (std::size_t n = 0; n < per * recvCount_[k]; ++n) a[at++] = r.get<Real>();
         }
     }
     // Collective: the Adami state (pressure, density, ghost velocity) of the
@@ -245,7 +274,7 @@ private:
         const auto in = Pstream::comm().allToAll(out);
         L.erase(drop);
         for (int q = 0; q < P; ++q)
-            if (!in[q].empty()) L.append(unpackParticles<D>(in[q], Phase::liquid));
+            if (!in[q].empty()) L.append(unpackParticles<D>(in[q], phase_));
     }
 
     // The ghost and wall lists for the positions of the plan, and this
@@ -298,6 +327,7 @@ private:
     std::vector<std::uint32_t> localWall_;
     Real width_;
     double rebalance_;
+    Phase phase_;  // the phase decomposed
     std::vector<int> peers_;
     std::vector<std::vector<std::uint32_t>> send_, wallSend_, wallRecv_;
     std::vector<std::size_t> recvCount_;

@@ -20,17 +20,20 @@ void sortById(ParticleSet<D>& s) {
 }
 
 // Collective: every process's particles of S's phase on every process, in id
-// order (the walls, and a fixed soil, which every process keeps whole).
+// order (the walls, and a fixed soil, which every process keeps whole); with
+// byId false in rank order, each process's in its own order (a moving soil,
+// whose restart keeps each process's particles as it wrote them).
 template <int D>
-void replicate(ParticleSet<D>& S) {
+void replicate(ParticleSet<D>& S, bool byId = true) {
     ParticleSet<D> all(S.phase);
     for (const auto& b : Pstream::comm().allGatherBytes(packAll(S))) all.append(unpackParticles<D>(b, S.phase));
-    sortById(all);
+    if (byId) sortById(all);
     S = std::move(all);
 }
 
-// Whether every process keeps the phase whole (replicate): it writes only its own box's part.
-inline bool replicated(Phase ph) { return ph != Phase::liquid; }
+// Whether every process keeps the phase whole (replicate): it writes only its
+// own box's part. `decomposed`: the phase the run decomposes (the liquid, or a dry moving soil).
+inline bool replicated(Phase ph, Phase decomposed) { return ph != decomposed; }
 
 template <int D>
 void removePlanFields(ParticleSet<D>& s) {
@@ -53,10 +56,10 @@ ParticleSet<D> ownedPart(const ParticleSet<D>& W, const Decomposition<D>& dec) {
 // (walls and soil: each process's in its box), without the halo's bookkeeping
 // fields; the other processes get an empty set.
 template <int D>
-Particles<D> gatherOnMaster(const Particles<D>& p, const Decomposition<D>& dec) {
+Particles<D> gatherOnMaster(const Particles<D>& p, const Decomposition<D>& dec, Phase decomposed = Phase::liquid) {
     Particles<D> all;
     for (Phase ph : allPhases) {
-        const Bytes mine = replicated(ph) ? packAll(ownedPart(p[ph], dec)) : packAll(p[ph]);
+        const Bytes mine = replicated(ph, decomposed) ? packAll(ownedPart(p[ph], dec)) : packAll(p[ph]);
         for (const auto& b : Pstream::comm().gather(mine, 0)) all[ph].append(unpackParticles<D>(b, ph));
         sortById(all[ph]);
         removePlanFields(all[ph]);

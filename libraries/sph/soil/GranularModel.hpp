@@ -13,6 +13,7 @@
 #include "sph/soil/SkeletonLoops.hpp"
 #include "sph/soil/UndrainedStart.hpp"
 #include "sph/soil/SkeletonProperties.hpp"
+#include "sph/soil/SoilHalo.hpp"
 #include "sph/soil/SoilStress.hpp"
 #include "sph/soil/Surcharge.hpp"
 #include "sph/soil/SoilWallState.hpp"
@@ -20,6 +21,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -65,6 +68,9 @@ public:
         std::ostringstream o;
         o << "Neighbour list: " << pairs_.builds() << " builds (skin " << s_.neighbourSkin << " of the support), mean "
           << pairs_.meanNeighbours() << " soil neighbours per particle\n";
+        if (halo_)
+            o << "Halo (the master's, at the end): " << halo_->halo().owned() << " own soil particles, " << halo_->halo().ghosts()
+              << " ghosts from " << halo_->halo().peers() << " neighbouring subdomains; " << halo_->halo().rebalances() << " rebalances\n";
         return o.str();
     }
 
@@ -126,7 +132,14 @@ public:
             soil::addSurcharge(S, g_, loadFactor_);
         }
         soil::scatterStress(S, sigma_, state_);
+        if (halo_) startParallel(p);
     }
+
+    // A parallel run of a dry soil: decomposed at initialise, with a halo of its own (SoilHalo.hpp).
+    void runInParallel(double rebalance) { halo_ = std::make_unique<SoilHalo<D>>(box_, pairs_.radius(), rebalance); }
+    const Decomposition<D>* decomposition() const override { return halo_ ? &halo_->decomposition() : nullptr; }
+    void resumeDecomposition(const Decomposition<D>& d) override { resumed_ = d; }
+    Phase decomposedPhase() const override { return Phase::solid; }
 
     StepLimit stableStep(const Particles<D>& p) const override {
         StepLimit lim = liquidStepLimit(p.solid, kernel_.h(), prm_.c, maxCo_, 0, s_.viscousFactor, s_.forceFactor);
@@ -143,6 +156,7 @@ public:
         typename Timers::Scope t(this->timers_, "integration");
         kickSoil(p.solid, Real(0.5) * dt);
         finishStep(p.solid);
+        if (halo_) halo_->dropGhosts(p.solid);  // between steps a process holds its own soil only
     }
 
     // The step's phases, which a coupled model (CoupledSoilWaterModel) interleaves with the liquid's.
@@ -157,13 +171,28 @@ public:
         {
             typename Timers::Scope t(this->timers_, "integration");
             kickDrift<D>(S, box_, dt, rep, kick);
-            if (rep.nonFinite) return;
+            // In parallel every process stops together (the others would wait in the halo's exchange).
+            if (halo_ ? Pstream::any(rep.nonFinite) : rep.nonFinite) return;
             bodies_.move(p.wall, time);
             loadFactor_ = sk_.surchargeFactor(time);  // time: the step's end, where its forces are
         }
         typename Timers::Scope t(this->timers_, "neighbour search");
         const bool reorder = s_.reorderInterval > 0 && index % s_.reorderInterval == 0;
         renumbered_ = false;
+        if (halo_) {
+            // All processes build together: migration and the ghost lists change every numbering.
+            auto renumber = [&] {
+                if (!reorder) return;
+                orderCells_.build(S.x);
+                S.permute(orderCells_.order());
+            };
+            const bool rebuild = halo_->plan(S, p.wall, reorder, pairs_.skin(), time, allBodies_, renumber,
+                                             coulomb() ? &wallState_.friction : nullptr, frictionField);
+            if (rebuild) adoptWalls(p.wall);
+            halo_->appendGhosts(S);
+            updateLists(p, rebuild, true);
+            return;
+        }
         bool rebuild = wallsLeftSkin(p.wall);
         if (reorder) {
             orderCells_.build(S.x);
@@ -197,7 +226,7 @@ public:
         if (poreWater) share_.resize(S.size());
         soil::skeletonRates<D, K>(S, pairs_, p.wall.x, wallState_, wallVolume_, soilWall_, kernel_, eps_, spin_, S.drho,
                                   poreWater ? &share_ : nullptr);
-        const long N = static_cast<long>(S.size());
+        const long N = static_cast<long>(S.rows());  // a parallel run's ghosts: from their owners, below
         auto& n = S.field("porosity");
         const auto& rs = S.field("soilDensity");
         forThreadShares(N, [&](long b, long e) {
@@ -216,6 +245,7 @@ public:
                 n[i] = 1 - S.rho[i] / rs[i];
             }
         });
+        if (halo_) halo_->refreshStress(S, sigma_);
     }
     // The acceleration: stress divergence, gravity, damping, and with pore water -grad p/rho_s.
     void forces(Particles<D>& p) {
@@ -276,20 +306,59 @@ public:
     std::vector<BodyLoad<D>> wallLoads(const Particles<D>& p, Real t, const std::vector<Vec<D>>& more) const {
         auto f = soil::skeletonWallForces<D, K>(p.solid, soilState_, p.wall.x, wallState_, wallSoil_, kernel_, prm_);
         for (std::size_t k = 0; k < more.size() && k < f.size(); ++k) f[k] += more[k];
+        if (halo_) {
+            // Each process's soil pushes on its walls (the ghosts are gone between
+            // steps); the bodies' loads are the sums over every wall.
+            auto& all = halo_->allWalls();
+            std::vector<Vec<D>> g(all.size(), Vec<D>::Zero());
+            const auto& index = halo_->wallIndex();
+            for (std::size_t k = 0; k < f.size(); ++k) g[index[k]] = f[k];
+            halo_->sumOverRanks(g);
+            allBodies_.move(all, t);
+            return allBodies_.loads(all, g, t);
+        }
         return bodies_.loads(p.wall, f, t);
     }
     bool movingWalls() const { return bodies_.moving(); }
 
 private:
-    void updateLists(Particles<D>& p, bool force) {
-        if (!pairs_.update(p.solid.x, force)) return;
+    // decided: all processes of a parallel run decided the build together (force alone decides).
+    void updateLists(Particles<D>& p, bool force, bool decided = false) {
+        const std::size_t rows = p.solid.rows();  // ghosts: neighbours only
+        if (!pairs_.update(p.solid.x, force, rows, decided)) return;
         if (bodies_.moving()) {
             wallCells_.build(p.wall.x);
             wallAtBuild_ = p.wall.x;
         }
         const Real r = pairs_.radius();
-        wallSoil_.build(p.wall.x, p.solid.x, pairs_.cells(), r);
-        soilWall_.build(p.solid.x, p.wall.x, wallCells_, r);
+        wallSoil_.build(p.wall.x, p.solid.x, pairs_.cells(), r);  // the ghosts too: the walls' soil state
+        soilWall_.build(p.solid.x, p.wall.x, wallCells_, [r, rows](std::size_t i) { return i < rows ? r : Real(0); });
+    }
+    // After the whole start (initialise): this process's soil and walls, their lists with the ghosts.
+    void startParallel(Particles<D>& p) {
+        allBodies_ = bodies_;  // found on every wall: moves the halo's whole set
+        halo_->start(p.solid, p.wall, resumed_ ? &*resumed_ : nullptr);
+        adoptWalls(p.wall);
+        halo_->appendGhosts(p.solid);
+        updateLists(p, true, true);
+        // The walls' and pairs' state in this process's numbering (the start's loads read it).
+        soil::gatherStress(p.solid, sigma_, state_);
+        walls(p);
+        pairState(p.solid);
+        halo_->dropGhosts(p.solid);
+    }
+    // A parallel run's walls were chosen again: what is kept per wall follows them.
+    void adoptWalls(const ParticleSet<D>& W) {
+        bodies_.reindex(W);
+        wallVolume_.resize(W.size());
+        for (std::size_t k = 0; k < W.size(); ++k) wallVolume_[k] = W.m[k] / (rhoW_ > 0 ? rhoW_ : W.rho[k]);
+        wallCells_.build(W.x);
+        wallAtBuild_ = W.x;
+        if (!coulomb()) return;
+        wallState_.friction.assign(W.size(), Vec<D>::Zero());
+        if (W.hasField(frictionField[0]))
+            for (int k = 0; k < D; ++k)
+                for (std::size_t j = 0; j < W.size(); ++j) wallState_.friction[j][k] = W.extra.at(frictionField[k])[j];
     }
     // The soil was renumbered: its lists are renumbered too, which costs a
     // fraction of a build. False if they were not built for this set.
@@ -364,6 +433,9 @@ private:
     Real rhoW_ = 0;                // the liquid's rest density (0: dry)
     Real waterKw_ = 0;             // its bulk modulus rho0 c0^2 (an undrained start's B)
     std::vector<Real> undrainedU_; // an undrained start's excess pore pressure at each soil particle
+    std::unique_ptr<SoilHalo<D>> halo_;        // a parallel run's ghosts and decomposition (a dry soil)
+    std::optional<Decomposition<D>> resumed_;  // a parallel restart's saved decomposition
+    WallBodies<D> allBodies_;                  // the bodies on a parallel run's whole wall set
 };
 
 }  // namespace sph

@@ -17,9 +17,11 @@
 namespace sph {
 
 // A dry moving soil: the skeleton alone, no liquid.
+// parallelRebalance: run on the processes of an MPI run, with this rebalance threshold.
 template <int D>
 std::unique_ptr<StepModel<D>> newGranularModel(const Schemes& s, const SkeletonProperties& sk, const Vec<D>& g, const Box<D>& box,
-                                               Real dp, WallBodies<D> bodies, Real maxCo);
+                                               Real dp, WallBodies<D> bodies, Real maxCo,
+                                               std::optional<Real> parallelRebalance = std::nullopt);
 
 // Water in a fixed soil skeleton (the paper's model).
 // parallelRebalance: run on the processes of an MPI run, with this rebalance threshold.

@@ -176,7 +176,8 @@ template <bool Friction, int D, class K>
 Vec<D> wallForceOnSoil(std::size_t k, const ParticleSet<D>& S, const SkeletonPairState<D>& soil, const std::vector<Vec<D>>& wallX,
                        const SkeletonPairState<D>& wall, const CrossList<D>& wallSoil, const K& kernel, const SkeletonParams<D>& prm) {
     Vec<D> f = Vec<D>::Zero();
-    wallSoil.forEach(k, wallX, S.x, [&](std::uint32_t i, const Vec<D>& xki, Real r2) {
+    // Present soil only: between steps a parallel run's ghosts are gone (its loads are summed over the processes).
+    wallSoil.forEachPresent(k, wallX, S.x, [&](std::uint32_t i, const Vec<D>& xki, Real r2) {
         const SkeletonPair<D, K> pair{kernel, prm, soil.A[i], soil.R[i], bool(soil.tensile[i]), S.v[i], S.rho[i]};
         const Vec<D> xik = -xki;
         if constexpr (Friction) {

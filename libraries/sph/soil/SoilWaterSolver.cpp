@@ -36,14 +36,14 @@ std::unique_ptr<StepModel<D>> makeSoilWaterModel(const std::string& caseDir, Rea
         if (p.solid.empty())
             throw InputError("skeleton elastoplastic moves the soil, and this case has no solid particles", spFile, spDict.lineOf("skeleton"));
     }
-    if (sk.mobile && rebalance)
-        throw InputError("soilWaterSph -parallel runs a fixed skeleton; a moving soil (skeleton elastoplastic) does not run in "
-                         "parallel yet (its halo is not built, issue 17): run it without -parallel", spFile,
-                         Dictionary::fromFile(spFile).lineOf("skeleton"));
     if (sk.mobile && p.liquid.empty()) {
         rejectOutflowBuffer(caseDir, "the outflow buffer is an open boundary for water, and this dry soil case has no liquid; remove the entry");
-        return newGranularModel<D>(s, sk, g, box, dp, WallBodies<D>::read(caseDir), tc.maxCo);
+        return newGranularModel<D>(s, sk, g, box, dp, WallBodies<D>::read(caseDir), tc.maxCo, rebalance);
     }
+    if (sk.mobile && rebalance)
+        throw InputError("soilWaterSph -parallel runs a fixed skeleton and a dry moving soil; water in a moving soil (skeleton "
+                         "elastoplastic with liquid) does not run in parallel yet (the drag exchange across the cuts is not "
+                         "built, issue 17): run it without -parallel", spFile, Dictionary::fromFile(spFile).lineOf("skeleton"));
     const LiquidProperties lp = LiquidProperties::read(Dictionary::fromFile(caseDir + "/constant/liquidProperties"));
 
     // A scene without soil pays nothing for it: the liquid model runs as is.

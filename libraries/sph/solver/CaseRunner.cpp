@@ -228,13 +228,14 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
     TimeState ts = readTimeState(root + "/" + startName, folderTime);
     const Real dp = readTimeFolder<D>(root + "/" + startName, p);
     checkPhases(root + "/" + startName, ts);
-    if (parallel) {  // every process keeps every wall, and the whole of a fixed soil
+    if (parallel) {  // every process keeps every wall, and the whole of a fixed soil (a moving one: until its model splits it)
         replicate(p.wall);
-        replicate(p.solid);
+        replicate(p.solid, false);  // in id order below, unless the model decomposes it
     }
     if (ts.value >= tc.endTime)
         throw InputError("start time " + startName + " is not before endTime " + tc.timeName(tc.endTime), caseDir + "/system/controlDict", controlDict.lineOf("endTime"));
     auto model = factory(caseDir, dp, p, tc);
+    if (parallel && model->decomposedPhase() != Phase::solid) sortById(p.solid);
     const std::string savedCuts = root + "/" + startName + "/decomposition";
     if (parallel && fs::exists(savedCuts)) {
         const auto d = Decomposition<D>::read(savedCuts, model->domain());
@@ -261,7 +262,7 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
               << (parallel ? " per process, " + std::to_string(Pstream::nProcs()) + " processes (" + Pstream::comm().name() + ")" : "") << "\n\n"
               << "Starting from time " << startName << (ts.fromSolver ? " (restart)" : " (initial state)") << "\n"
               << "Dimension " << D << "D; particles: liquid " << long(global(double(p.liquid.size()))) << ", solid "
-              << long(global(double(p.solid.size()))) << ", wall " << p.wall.size() << "\n"
+              << p.solid.size() << ", wall " << p.wall.size() << "\n"
               << "dp = " << dp << " m, h = " << model->h() << " m\n"
               << "Schemes: " << model->describe() << "\n";
     const Box<D>& box = model->domain();
@@ -300,14 +301,14 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
         }
         std::vector<BodyLoad<D>> summed;
         if (loads) summed = model->wallLoads(p, t);
-        const Particles<D> all = gatherOnMaster(p, *model->decomposition());
+        const Particles<D> all = gatherOnMaster(p, *model->decomposition(), model->decomposedPhase());
         if (Pstream::master())
             for (auto* fo : due) fo->execute(ctx(all, [&]() { return summed; }), t);
     };
     // One legacy VTK file per written time, of the whole run (gathered on the master in parallel).
     auto writeVtkOf = [&](const std::string& path, const std::string& title) {
         if (!parallel) { writeVtk<D>(path, p, tc.binary, title); return; }
-        Particles<D> all = gatherOnMaster(p, *model->decomposition());
+        Particles<D> all = gatherOnMaster(p, *model->decomposition(), model->decomposedPhase());
         if (Pstream::master()) writeVtk<D>(path, all, tc.binary, title);
     };
     auto writeVtkNow = [&]() {
@@ -325,8 +326,9 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
         // A process writes its own liquid, the walls and soil in its box, and the cuts that a restart resumes.
         const Decomposition<D>* dec = parallel ? model->decomposition() : nullptr;
         for (Phase ph : allPhases) {
-            ParticleSet<D> part = dec && replicated(ph) ? ownedPart(p[ph], *dec) : ParticleSet<D>(ph);
-            ParticleSet<D>& set = dec && replicated(ph) ? part : p[ph];
+            const bool whole = dec && replicated(ph, model->decomposedPhase());
+            ParticleSet<D> part = whole ? ownedPart(p[ph], *dec) : ParticleSet<D>(ph);
+            ParticleSet<D>& set = whole ? part : p[ph];
             // A phase the run has is written by every process, also where its share is empty.
             const double inRun = global(double(p[ph].size()));  // collective: every process asks
             if (set.empty() && !(parallel && inRun > 0)) continue;

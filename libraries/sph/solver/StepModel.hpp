@@ -147,6 +147,8 @@ public:
     virtual const Decomposition<D>* decomposition() const { return nullptr; }
     // A restart of a parallel run: the decomposition saved with its start folder (before initialise).
     virtual void resumeDecomposition(const Decomposition<D>&) {}
+    // The phase a parallel run decomposes; every process keeps the others whole (walls, a fixed soil).
+    virtual Phase decomposedPhase() const { return Phase::liquid; }
 
     Timers& timers() { return timers_; }
     const Timers& timers() const { return timers_; }
