@@ -77,14 +77,14 @@ def parse_log(log):
     wall = float(re.findall(r"ClockTime = ([0-9.]+) s", log)[-1])
     compute = sum(float(s) for name, s in re.findall(r"^    ([a-z ]+?)\s+([0-9.]+) s", log, re.M) if name.strip() in COMPUTE)
     mem = float(re.search(r"Peak memory ([0-9.]+) MiB", log).group(1))
-    r = dict(particles=n, total=total, steps=steps, wall_s=wall, compute_s=compute,
+    r = dict(particles=n, integrated=counts[0] + counts[1], total=total, steps=steps, wall_s=wall, compute_s=compute,
              particle_steps_per_s=n * steps / compute if compute > 0 else float("nan"),  # nan: below the timers' 0.01 s
              peak_MiB=mem, bytes_per_particle=mem * 1048576 / total,
              # with a moving soil both phases are integrated: the soil mixer's ratio counts them
              integrated_steps_per_s=(counts[0] + counts[1]) * steps / compute if compute > 0 else float("nan"))
     # liquidSph reports its mean liquid neighbour count: wall time per liquid pair
     # interaction (wall pairs not counted), as the idealised pass counts it.
-    h = re.search(r"Halo \(the master's, at the end\): (\d+) own liquid particles, (\d+) ghosts from (\d+)", log)
+    h = re.search(r"Halo \(the master's, at the end\): (\d+) own (?:liquid|soil) particles, (\d+) ghosts from (\d+)", log)
     if h:  # a parallel run (liquidSph -parallel)
         r.update(own=int(h.group(1)), ghosts=int(h.group(2)), peers=int(h.group(3)))
     m = re.search(r"mean ([0-9.e+]+) liquid neighbours per particle", log)

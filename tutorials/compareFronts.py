@@ -4,7 +4,8 @@ fronts (serial/ and parallel/, postProcessing/front), sample by sample, and
 their run times; TUTORIAL is the tutorial's folder (default: the current one),
 the solver the one whose log the parallel run wrote. Exits 1 when the fronts
 differ by more than 0.5 % anywhere or the parallel run lost a particle.
-Used by liquidSph/damBreakParallel and soilWaterSph/porousBedParallel."""
+Used by liquidSph/damBreakParallel, soilWaterSph/porousBedParallel and
+soilWaterSph/columnCollapseParallel."""
 import glob
 import os
 import re

@@ -229,6 +229,30 @@ TEST_CASE("surgeFront ignores a lone droplet ahead of the block", "[functionObje
     CHECK(f.rows.at(0).at(0) == 0.05);
 }
 
+TEST_CASE("surgeFront with phase solid gives a moving soil's runout, and refuses an unknown phase", "[functionObjects]") {
+    TempDir dir;
+    Particles<2> p = block();  // liquid to x = (nx - 0.5) dp
+    p.solid = p.liquid;        // the same block as soil, shifted by 0.3 m, and a lone grain ahead of it
+    p.solid.phase = Phase::solid;
+    for (auto& x : p.solid.x) x.x() += 0.3;
+    p.solid.append(p.solid);
+    p.solid.resize(p.liquid.size() + 1);
+    p.solid.x.back() = Vec<2>(1.5, 0.005);
+    auto fos = make("soil { type surgeFront; direction (1 0); phase solid; }\nwater { type surgeFront; direction (1 0); phase liquid; }", dir.str());
+    for (auto& fo : fos) fo->execute(context(p), 0.1);
+    auto front = [&](const std::string& n) { return readDat(dir.root / ("postProcessing/" + n + "/0/" + n + ".dat")).rows.at(0).at(1); };
+    CHECK(front("soil") == Approx((nx - 0.5) * dp + 0.3).epsilon(1e-14));
+    CHECK(front("water") == Approx((nx - 0.5) * dp).epsilon(1e-14));
+    CHECK(readDat(dir.root / "postProcessing/soil/0/soil.dat").header.at(0).find("solid particles") != std::string::npos);
+    try {
+        make("f { type surgeFront; direction (1 0); phase soil; }", dir.str());
+        FAIL("an unknown phase was accepted");
+    } catch (const InputError& e) {
+        CHECK_THAT(e.what(), Catch::Matchers::Contains("unknown phase 'soil'") && Catch::Matchers::Contains("valid: liquid, solid") &&
+                                 Catch::Matchers::Contains("controlDict"));
+    }
+}
+
 TEST_CASE("freeSurfaceHeight gives the block height, nan outside the liquid", "[functionObjects]") {
     TempDir dir;
     Particles<2> p = block();

@@ -1,11 +1,12 @@
 #pragma once
-// surgeFront: how far the liquid has run along a direction (dam-break front,
-// Martin & Moyce 1952):
-//     front { type surgeFront; direction (1 0); origin (0 0); minNeighbours 3; }
-// front = max over liquid particles of (x - origin).direction/|direction| (the
-// particle centre, no dp/2 added), counting only particles with at least
-// minNeighbours liquid neighbours within the kernel radius, so a lone splashed
-// droplet ahead of the front does not count. Columns: time, front (nan: none qualifies).
+// surgeFront: how far the liquid (or a moving soil) has run along a direction
+// (dam-break front, Martin & Moyce 1952; a granular collapse's runout):
+//     front { type surgeFront; direction (1 0); origin (0 0); minNeighbours 3; phase liquid; }
+// front = max over the phase's particles of (x - origin).direction/|direction|
+// (the particle centre, no dp/2 added), counting only particles with at least
+// minNeighbours neighbours of their phase within the kernel radius, so a lone
+// splashed droplet (or grain) ahead of the front does not count. phase: liquid
+// (default) or solid. Columns: time, front (nan: none qualifies).
 #include "sph/functionObjects/FunctionObject.hpp"
 
 namespace sph::fo {
@@ -23,6 +24,7 @@ public:
 private:
     Vec<D> direction_, origin_;
     int minNeighbours_ = 3;
+    Phase phase_ = Phase::liquid;
 };
 
 }  // namespace sph::fo
