@@ -8,6 +8,7 @@
 // The parts are SkeletonLoops.hpp (pairs), SoilWallState.hpp (walls),
 // SoilStress.hpp (the stress fields) and the law (ConstitutiveLaw.hpp).
 #include "sph/core/Reorder.hpp"
+#include "sph/parallel/ParallelParticles.hpp"
 #include "sph/solver/Schemes.hpp"
 #include "sph/solver/StepModel.hpp"
 #include "sph/soil/SkeletonLoops.hpp"
@@ -76,6 +77,10 @@ public:
 
     void initialise(Particles<D>& p, Real t, bool freshStart) override {
         auto& S = p.solid;
+        // In parallel the start is the serial one, on the whole soil (in rank
+        // order: a restart keeps each process's particles as it wrote them);
+        // startParallel() then keeps this process's part.
+        if (halo_) replicate(S, false);
         for (const char* f : {"porosity", "soilDensity"})
             if (!S.hasField(f)) throw std::runtime_error(std::string("solid particles lack the field '") + f + "' (fill the soil with sphFill)");
         bodies_.attach(p.wall, t, freshStart);

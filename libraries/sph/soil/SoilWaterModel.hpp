@@ -69,13 +69,13 @@ public:
         if (halo_) {
             const auto& h = halo_->liquidHalo();
             o << "Halo (the master's, at the end): " << h.owned() << " own liquid particles, " << h.ghosts() << " ghosts from "
-              << h.peers() << " neighbouring subdomains; " << h.rebalances() << " rebalances; width " << h.width() << " m\n";
+              << h.peers() << " neighbouring subdomains; " << h.rebalances() << " rebalances; width " << h.width() << " m; soil kept "
+              << halo_->soilKept() << " of " << halo_->soilTotal() << "\n";
         }
         return o.str();
     }
 
     void initialise(Particles<D>& p, Real, bool freshStart) override {
-        setupSolid(p);
         auto& L = p.liquid;
         const bool hadRate = L.hasField("dragRate");
         if (!hadRate) L.addField("dragRate");
@@ -86,9 +86,10 @@ public:
         }
         restartH_ = !freshStart && sp_.adaptiveSmoothing && L.hasField("smoothingLength");
         if (halo_) {
-            halo_->start(L, p.wall, resumed_ ? &*resumed_ : nullptr, largestH(L));
+            halo_->start(L, p.solid, p.wall, resumed_ ? &*resumed_ : nullptr, largestH(L));
             halo_->appendGhosts(L, restartH_ ? std::vector<std::string>{"smoothingLength"} : std::vector<std::string>{});
         }
+        setupSolid(p);
         setupWalls(p);
         resizeWork(L.size());
         // A restart keeps the file's drag rate when it depends on the speed: it
@@ -372,11 +373,12 @@ private:
         typename Timers::Scope t(this->timers_, "neighbour search");
         auto& L = p.liquid;
         const bool renumber = s_.reorderInterval > 0 && index % s_.reorderInterval == 0;
-        haloPlanned_ = halo_->plan(L, p.wall, largestH(L), renumber, [&] {
+        haloPlanned_ = halo_->plan(L, p.solid, p.wall, largestH(L), renumber, [&] {
             if (!renumber) return;
             liqCells_.build(L.x);
             L.permute(liqCells_.order());
         });
+        if (halo_->soilChanged()) setupSolid(p);  // another part of the soil: its cells and constants
         if (haloPlanned_) {
             walls_.invalidate();  // another wall set: its cells, cover and porosity anew
             setupWalls(p);

@@ -9,8 +9,11 @@
 #include "sph/soil/NewSoilModels.hpp"
 #include "sph/soil/SkeletonProperties.hpp"
 
+#include "sph/parallel/Pstream.hpp"
+
 #include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <iostream>
 #include <optional>
 
@@ -27,16 +30,18 @@ std::unique_ptr<StepModel<D>> makeSoilWaterModel(const std::string& caseDir, Rea
     const std::string spFile = caseDir + "/constant/soilProperties";
     std::unique_ptr<StepModel<D>> model;
     const std::optional<Real> rebalance = parallelRebalance(caseDir);
+    // In parallel each process holds its part of the liquid and the soil: the choices below are the whole run's.
+    const bool noSolid = Pstream::sum(double(p.solid.size())) == 0, noLiquid = Pstream::sum(double(p.liquid.size())) == 0;
 
     // A moving skeleton (issue 13). Dry: the soil alone, with no liquid file read.
     const SkeletonProperties sk = std::filesystem::exists(spFile) ? SkeletonProperties::read(Dictionary::fromFile(spFile)) : SkeletonProperties{};
     if (sk.mobile) {
         const Dictionary spDict = Dictionary::fromFile(spFile);
         SoilProperties::read(spDict);  // every key checked, so a misspelt one stops here too
-        if (p.solid.empty())
+        if (noSolid)
             throw InputError("skeleton elastoplastic moves the soil, and this case has no solid particles", spFile, spDict.lineOf("skeleton"));
     }
-    if (sk.mobile && p.liquid.empty()) {
+    if (sk.mobile && noLiquid) {
         rejectOutflowBuffer(caseDir, "the outflow buffer is an open boundary for water, and this dry soil case has no liquid; remove the entry");
         return newGranularModel<D>(s, sk, g, box, dp, WallBodies<D>::read(caseDir), tc.maxCo, rebalance);
     }
@@ -48,7 +53,7 @@ std::unique_ptr<StepModel<D>> makeSoilWaterModel(const std::string& caseDir, Rea
 
     // A scene without soil pays nothing for it: the liquid model runs as is.
     const bool liquidForm = s.pressureGradient == "default" || s.pressureGradient == "symmetric";
-    if (p.solid.empty() && liquidForm) {
+    if (noSolid && liquidForm) {
         rejectOutflowBuffer(caseDir, "the outflow buffer is an open boundary for flow out of soil, and this case has no solid "
                                      "particles (it runs the liquid model); remove the entry");
         std::cout << "No solid particles: running the liquid model (no soil terms)\n";
@@ -85,11 +90,17 @@ std::unique_ptr<StepModel<D>> makeSoilWaterModel(const std::string& caseDir, Rea
         model = newSoilWaterModel<D>(s, lp, sp, g, box, dp, form, tc.maxCo, rebalance);
     }
     // Log the permeability in both units (MODEL.md §5).
-    if (!p.solid.empty() && p.solid.extra.count("conductivity")) {
-        const auto& K = p.solid.extra.at("conductivity");
-        const auto [lo, hi] = std::minmax_element(K.begin(), K.end());
-        std::cout << "Soil: hydraulic conductivity K in [" << *lo << ", " << *hi << "] m/s = intrinsic permeability kappa = K mu/(rho0 g) in ["
-                  << *lo * lp.mu / (lp.rho0 * g.norm()) << ", " << *hi * lp.mu / (lp.rho0 * g.norm()) << "] m^2\n";
+    if (Pstream::any(p.solid.extra.count("conductivity") > 0)) {
+        Real lo = std::numeric_limits<Real>::max(), hi = -lo;
+        if (!p.solid.empty() && p.solid.extra.count("conductivity")) {
+            const auto& K = p.solid.extra.at("conductivity");
+            lo = *std::min_element(K.begin(), K.end());
+            hi = *std::max_element(K.begin(), K.end());
+        }
+        lo = Pstream::min(lo);
+        hi = Pstream::max(hi);
+        std::cout << "Soil: hydraulic conductivity K in [" << lo << ", " << hi << "] m/s = intrinsic permeability kappa = K mu/(rho0 g) in ["
+                  << lo * lp.mu / (lp.rho0 * g.norm()) << ", " << hi * lp.mu / (lp.rho0 * g.norm()) << "] m^2\n";
     }
     return model;
 }

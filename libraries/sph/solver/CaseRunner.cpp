@@ -228,14 +228,12 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
     TimeState ts = readTimeState(root + "/" + startName, folderTime);
     const Real dp = readTimeFolder<D>(root + "/" + startName, p);
     checkPhases(root + "/" + startName, ts);
-    if (parallel) {  // every process keeps every wall, and the whole of a fixed soil (a moving one: until its model splits it)
-        replicate(p.wall);
-        replicate(p.solid, false);  // in id order below, unless the model decomposes it
-    }
+    // Every process keeps every wall; the soil stays as each process read it
+    // (its model gathers what it needs: SoilWaterHalo.hpp, GranularModel.hpp).
+    if (parallel) replicate(p.wall);
     if (ts.value >= tc.endTime)
         throw InputError("start time " + startName + " is not before endTime " + tc.timeName(tc.endTime), caseDir + "/system/controlDict", controlDict.lineOf("endTime"));
     auto model = factory(caseDir, dp, p, tc);
-    if (parallel && model->decomposedPhase() != Phase::solid) sortById(p.solid);
     const std::string savedCuts = root + "/" + startName + "/decomposition";
     if (parallel && fs::exists(savedCuts)) {
         const auto d = Decomposition<D>::read(savedCuts, model->domain());
@@ -262,7 +260,7 @@ int runCase(const RunOptions& opt, const ModelFactory<D>& factory) {
               << (parallel ? " per process, " + std::to_string(Pstream::nProcs()) + " processes (" + Pstream::comm().name() + ")" : "") << "\n\n"
               << "Starting from time " << startName << (ts.fromSolver ? " (restart)" : " (initial state)") << "\n"
               << "Dimension " << D << "D; particles: liquid " << long(global(double(p.liquid.size()))) << ", solid "
-              << p.solid.size() << ", wall " << p.wall.size() << "\n"
+              << long(global(double(p.solid.size()))) << ", wall " << p.wall.size() << "\n"
               << "dp = " << dp << " m, h = " << model->h() << " m\n"
               << "Schemes: " << model->describe() << "\n";
     const Box<D>& box = model->domain();
