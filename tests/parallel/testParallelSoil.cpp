@@ -12,6 +12,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -104,6 +105,13 @@ TEST_CASE("parallel soil: water over a porous bed, 1 subdomain is the serial run
             runDecomposed(c, n);
             const ParticleSet<2> L = liquidAt(c, "0.2");
             REQUIRE(L.id == refL.id);  // none lost, none duplicated
+            // The master keeps the soil near its box only (on 1 process: all of it).
+            std::smatch kept;
+            const std::string log = c.read("log.soilWaterSph");
+            REQUIRE(std::regex_search(log, kept, std::regex("soil kept (\\d+) of (\\d+)")));
+            CHECK(std::stoul(kept[2]) == ref.solid.size());
+            if (n == 1) CHECK(std::stoul(kept[1]) == ref.solid.size());
+            else CHECK(std::stoul(kept[1]) < ref.solid.size());
             Particles<2> all;
             readTimeFolder<2>((c / "0.2").string(), all);
             CHECK(all.solid.size() == ref.solid.size());
