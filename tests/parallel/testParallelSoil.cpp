@@ -6,7 +6,8 @@
 // with suction (the waterAbsorption tutorial) keeps its front and its water
 // content; a restart equals the uninterrupted run byte for byte; a case
 // without soil runs as liquidSph -parallel does; and what has no parallel
-// path yet (water in a moving soil, the outflow buffer) stops clearly.
+// path yet (water in a moving soil) stops clearly; the falling head with its
+// outflow buffer keeps the serial run's level history and outflow.
 #ifdef SPH_MPIEXEC
 #include "ParallelFixture.hpp"
 
@@ -136,6 +137,40 @@ TEST_CASE("parallel soil: water over a porous bed, 1 subdomain is the serial run
     }
 }
 
+TEST_CASE("parallel soil: the falling head with its outflow buffer, 1 subdomain is the serial run, 2 and 4 keep its level and outflow",
+          "[parallel][mpi][soil]") {
+    // The fallingHead tutorial (n 0.4, K 1e-2 m/s, the buffer 0.02 m below the
+    // outlet), 0.3 s of it; the cuts run across the column, one through the
+    // sample on 4 processes, within the reach of the buffer's mirror points.
+    TempDir serial("par-head");
+    for (const char* sub : {"system", "constant"})
+        fs::copy(fs::path(SPH_SOURCE_DIR) / "tutorials/soilWaterSph/fallingHead" / sub, serial.path() / sub, fs::copy_options::recursive);
+    const std::string set = "'" SPH_BIN_DIR "/sphDictionary' ";
+    requireOk(shell(serial.path(), set + "system/controlDict -entry endTime -set 0.3 && " + set +
+                                       "system/controlDict -entry writeInterval -set 0.3 && '" SPH_BIN_DIR "/sphFill'",
+                    "log.fill"),
+              "setting up the falling head");
+    requireOk(runSoilWaterSph(serial.path(), false), "serial run");
+    const auto ref = rows(serial.read("postProcessing/standpipe/0/standpipe.dat"));
+    REQUIRE(ref.size() == 61);
+    REQUIRE(ref.front()[1] - ref.back()[1] > 0.005);  // the head falls
+    const std::string outflow = "outflow     36;";      // particles let out at the outlet, as the serial run's time file says
+    REQUIRE(serial.read("0.3/time").find(outflow) != std::string::npos);
+    for (int n : {1, 2, 4}) {
+        DYNAMIC_SECTION(n << " subdomains") {
+            TempDir c("par-head-" + std::to_string(n));
+            copyCase(serial, c);
+            runDecomposed(c, n, "rebalance 0.1;\n");
+            CHECK(c.read("processor0/0.3/time").find(outflow) != std::string::npos);
+            const auto level = rows(c.read("postProcessing/standpipe/0/standpipe.dat"));
+            REQUIRE(level.size() == ref.size());
+            for (std::size_t k = 0; k < ref.size(); ++k) CHECK(std::abs(level[k][1] - ref[k][1]) < 1e-9);  // measured 1.2e-15 m
+            if (n == 1) CHECK(liquidAt(c, "0.3").x == liquidAt(serial, "0.3").x);
+            else CHECK(c.read("log.soilWaterSph").find("Rebalanced") != std::string::npos);
+        }
+    }
+}
+
 TEST_CASE("parallel soil: absorption with suction on 2 subdomains keeps the serial front and water content", "[parallel][mpi][soil]") {
     // The waterAbsorption tutorial (phase permeability, Hazen suction), 0.4 s of it; its column is cut across.
     TempDir serial("par-absorb"), c("par-absorb-2");
@@ -231,7 +266,7 @@ TEST_CASE("parallel soilWaterSph without soil runs the liquid model: the process
             }
 }
 
-TEST_CASE("parallel soil input: water in a moving soil and the outflow buffer stop with a clear error, nothing written", "[parallel][mpi][soil][input]") {
+TEST_CASE("parallel soil input: water in a moving soil stops with a clear error, nothing written", "[parallel][mpi][soil][input]") {
     ControlDict cd;
     cd.application = "soilWaterSph";
     cd.endTime = 0.01;
@@ -245,11 +280,6 @@ TEST_CASE("parallel soil input: water in a moving soil and the outflow buffer st
     const RunResult moving = mpirun(c.path(), 2, "log.a", "soilWaterSph");
     CHECK(moving.exitCode != 0);
     CHECK_THAT(moving.output, Contains("soilProperties:4") && Contains("water in a moving soil") && Contains("does not run in parallel yet"));
-    c.write("constant/soilProperties", header("soilProperties") + "model improved;\nadaptiveSmoothing yes;\n");
-    c.write("constant/domain", header("domain") + "min (-0.05 -0.05);\nmax (0.45 0.4);\noutflow (ymin);\noutflowBuffer 0.02;\n");
-    const RunResult buffer = mpirun(c.path(), 2, "log.b", "soilWaterSph");
-    CHECK(buffer.exitCode != 0);
-    CHECK_THAT(buffer.output, Contains("outflow buffer does not run in parallel yet"));
     CHECK(timeFolderNames(c / "processor0") == std::vector<std::string>{"0"});  // nothing written
 }
 #endif

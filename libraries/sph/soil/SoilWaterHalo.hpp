@@ -20,6 +20,10 @@
 // - Pressures and densities of the ghosts come after the EOS, and the walls'
 //   Adami state (with its porosity-scaled density) after the wall pass, as
 //   for the liquid alone.
+// - With an outflow buffer a buffer particle reads the liquid at its mirror
+//   point, up to twice the buffer's thickness away: the halo is that much
+//   wider, and the ghosts' pressures (before the mirror pass) and velocities
+//   (after the last half kick) come from their owners first.
 #include "sph/parallel/LiquidHalo.hpp"
 #include "sph/parallel/ParallelParticles.hpp"
 #include "sph/parallel/Pstream.hpp"
@@ -31,9 +35,10 @@ namespace sph {
 template <int D>
 class SoilWaterHalo {
 public:
-    // support: the kernel's support over h (2 for Wendland); skin: the lists' skin (a length).
-    SoilWaterHalo(const Box<D>& domain, Real support, Real skin, double rebalance)
-        : halo_(domain, 0, rebalance), support_(support), skin_(skin) {}
+    // support: the kernel's support over h (2 for Wendland); skin: the lists' skin (a length);
+    // reach: how much farther a particle's sums read (the outflow buffer's mirror points: twice its thickness).
+    SoilWaterHalo(const Box<D>& domain, Real support, Real skin, double rebalance, Real reach = 0)
+        : halo_(domain, 0, rebalance), support_(support), skin_(skin), reach_(reach) {}
 
     // Collective, at the start. hLargest: this process's largest smoothing length
     // of the first neighbourhood pass; W: every wall on entry, this process's on
@@ -42,7 +47,7 @@ public:
     void start(ParticleSet<D>& L, ParticleSet<D>& S, ParticleSet<D>& W, const Decomposition<D>* resumed, Real hLargest) {
         if (resumed && resumed->haloWidth() > 0) {
             halo_.setWidth(resumed->haloWidth());
-            hHalo_ = (resumed->haloWidth() - skin_) / support_;
+            hHalo_ = (resumed->haloWidth() - skin_ - reach_) / support_;
         } else {
             widen(Pstream::max(hLargest));
         }
@@ -75,6 +80,15 @@ public:
 
     void appendGhosts(ParticleSet<D>& L, const std::vector<std::string>& extra = {}) { halo_.appendGhosts(L, extra); }
     void refreshGhosts(ParticleSet<D>& L) { halo_.refreshGhosts(L); }
+    // Collective: the ghosts' velocities from their owners.
+    void refreshVelocities(ParticleSet<D>& L) {
+        std::vector<Real> v(D * L.size());
+        for (std::size_t i = 0; i < L.rows(); ++i)
+            for (int d = 0; d < D; ++d) v[D * i + d] = L.v[i][d];
+        halo_.refreshValues(v, D);
+        for (std::size_t i = L.rows(); i < L.size(); ++i)
+            for (int d = 0; d < D; ++d) L.v[i][d] = v[D * i + d];
+    }
     void refreshValues(std::vector<Real>& a) { halo_.refreshValues(a); }
     void refreshWalls(ParticleSet<D>& W) { halo_.refreshWalls(W); }
     void dropGhosts(ParticleSet<D>& L) const { halo_.dropGhosts(L); }
@@ -119,11 +133,11 @@ private:
 
     void widen(Real h) {
         hHalo_ = Real(1.25) * h;
-        halo_.setWidth(support_ * hHalo_ + skin_);
+        halo_.setWidth(support_ * hHalo_ + skin_ + reach_);
     }
 
     LiquidHalo<D> halo_;
-    Real support_, skin_;
+    Real support_, skin_, reach_;
     Real hHalo_ = 0;  // the largest h the halo covers
     // The soil kept for these boxes and this width.
     long rebalancesKept_ = 0;

@@ -141,15 +141,21 @@ public:
         if (halo_ ? Pstream::any(rep.nonFinite) : rep.nonFinite) return;
         if (halo_) planHalo(p, index);
         update(p, dt, index);
-        if (halo_) halo_->dropGhosts(p.liquid);  // between steps a process holds its own liquid only
+        // Between steps a process holds its own liquid only; an outflow buffer's
+        // mirror points read the ghosts' kicked velocities first.
+        const bool ghostsToTheEnd = halo_ && !buffer_.empty();
+        if (halo_ && !ghostsToTheEnd) halo_->dropGhosts(p.liquid);
         kickLiquid(p, Real(0.5) * dt);
+        if (ghostsToTheEnd) halo_->refreshVelocities(p.liquid);
         finishStep(p);
+        if (ghostsToTheEnd) halo_->dropGhosts(p.liquid);
     }
 
     // A parallel run (soilWaterSph -parallel, a fixed skeleton): the liquid is
     // decomposed at initialise and a halo kept (SoilWaterHalo.hpp).
     void runInParallel(double rebalance) {
-        halo_ = std::make_unique<SoilWaterHalo<D>>(box_, K::supportFactor, s_.neighbourSkin * K::supportFactor * h0_, rebalance);
+        halo_ = std::make_unique<SoilWaterHalo<D>>(box_, K::supportFactor, s_.neighbourSkin * K::supportFactor * h0_, rebalance,
+                                                   2 * box_.outflowBuffer);
     }
     const Decomposition<D>* decomposition() const override { return halo_ ? &halo_->decomposition() : nullptr; }
     void resumeDecomposition(const Decomposition<D>& d) override { resumed_ = d; }
@@ -503,6 +509,7 @@ private:
                                               sp_.unsaturated.summationDensity, suction_, intrinsic_);
         else
             soil::saturatedPressures<D>(L, w_, *lp_.eos);
+        if (halo_ && !buffer_.empty()) halo_->refreshGhosts(L);  // the mirror points read the ghosts' pressures
         outletPressures(L);
         if (halo_) halo_->refreshGhosts(L);
     }

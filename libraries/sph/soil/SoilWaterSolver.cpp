@@ -85,8 +85,6 @@ std::unique_ptr<StepModel<D>> makeSoilWaterModel(const std::string& caseDir, Rea
                              "soil's moving porosity", spFile, Dictionary::fromFile(spFile).lineOf("model"));
         model = newCoupledSoilWaterModel<D>(s, lp, sp, sk, g, box, dp, form, WallBodies<D>::read(caseDir), tc.maxCo);
     } else {
-        if (rebalance)
-            rejectOutflowBuffer(caseDir, "the outflow buffer does not run in parallel yet (issue 17): run the case without -parallel");
         model = newSoilWaterModel<D>(s, lp, sp, g, box, dp, form, tc.maxCo, rebalance);
     }
     // Log the permeability in both units (MODEL.md §5).
