@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <sstream>
 #include <string>
 
 namespace sph::test {
@@ -40,15 +41,45 @@ inline void requireOk(const RunResult& r, const std::string& what) {
     REQUIRE(r.exitCode == 0);
 }
 
-// The reconstructed liquid at a time, in id order.
-inline ParticleSet<2> liquidAt(const TempDir& c, const std::string& time) {
+// A phase of the (reconstructed or serial) case at a time, in id order.
+inline ParticleSet<2> phaseAt(const TempDir& c, const std::string& time, Phase ph) {
     Particles<2> p;
     readTimeFolder<2>((c / time).string(), p);
-    std::vector<std::uint32_t> order(p.liquid.size());
+    ParticleSet<2>& s = p[ph];
+    std::vector<std::uint32_t> order(s.size());
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = std::uint32_t(k);
-    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return p.liquid.id[a] < p.liquid.id[b]; });
-    p.liquid.permute(order);
-    return p.liquid;
+    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return s.id[a] < s.id[b]; });
+    s.permute(order);
+    return s;
+}
+inline ParticleSet<2> liquidAt(const TempDir& c, const std::string& time) { return phaseAt(c, time, Phase::liquid); }
+
+// The serial case's set-up and start folder, for a parallel run of the same.
+inline void copyCase(const TempDir& from, const TempDir& to) {
+    for (const char* d : {"system", "constant", "0"}) fs::copy(from / d, to / d, fs::copy_options::recursive);
+}
+
+// Decomposes (decomposeParDict's `extra` entries), runs app on n processes and reconstructs every time.
+inline void runDecomposed(const TempDir& c, int n, const std::string& app, const std::string& extra = "") {
+    decomposeInto(c, n, extra);
+    requireOk(shell(c.path(), "'" SPH_BIN_DIR "/decomposeCase'", "log.decomposeCase"), "decomposeCase");
+    const RunResult run = mpirun(c.path(), n, "log." + app, app);
+    requireOk(run, "parallel run");
+    CHECK_THAT(run.output, Catch::Matchers::Contains(std::to_string(n) + " processes (MPI)"));
+    requireOk(shell(c.path(), "'" SPH_BIN_DIR "/reconstructCase'", "log.reconstructCase"), "reconstructCase");
+}
+
+// The rows (time and values) of a function object's file.
+inline std::vector<std::vector<double>> rows(const std::string& text) {
+    std::vector<std::vector<double>> out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream row(line);
+        out.emplace_back();
+        for (double v; row >> v;) out.back().push_back(v);
+    }
+    return out;
 }
 
 }  // namespace sph::test

@@ -18,16 +18,7 @@ using namespace sph::test;
 
 namespace {
 
-// The soil at a time, in id order (a reconstructed or serial case).
-ParticleSet<2> soilAt(const TempDir& c, const std::string& time) {
-    Particles<2> p;
-    readTimeFolder<2>((c / time).string(), p);
-    std::vector<std::uint32_t> order(p.solid.size());
-    for (std::size_t k = 0; k < order.size(); ++k) order[k] = std::uint32_t(k);
-    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return p.solid.id[a] < p.solid.id[b]; });
-    p.solid.permute(order);
-    return p.solid;
-}
+ParticleSet<2> soilAt(const TempDir& c, const std::string& time) { return phaseAt(c, time, Phase::solid); }
 
 Real largestShift(const ParticleSet<2>& a, const ParticleSet<2>& b) {
     Real d = 0;
@@ -39,18 +30,6 @@ Real toe(const ParticleSet<2>& S) {
     Real x = 0;
     for (const auto& p : S.x) x = std::max(x, p.x());
     return x;
-}
-
-void copyCase(const TempDir& from, const TempDir& to) {
-    for (const char* d : {"system", "constant", "0"}) fs::copy(from / d, to / d, fs::copy_options::recursive);
-}
-
-void runDecomposed(const TempDir& c, int n, const std::string& extra = "") {
-    decomposeInto(c, n, extra);
-    requireOk(shell(c.path(), "'" SPH_BIN_DIR "/decomposeCase'", "log.decomposeCase"), "decomposeCase");
-    const RunResult run = mpirun(c.path(), n, "log.soilWaterSph", "soilWaterSph");
-    requireOk(run, "parallel run");
-    requireOk(shell(c.path(), "'" SPH_BIN_DIR "/reconstructCase'", "log.reconstructCase"), "reconstructCase");
 }
 
 const std::string set = "'" SPH_BIN_DIR "/sphDictionary' ";
@@ -84,7 +63,7 @@ TEST_CASE("parallel dry soil: a column collapse, 1 subdomain is the serial run, 
         DYNAMIC_SECTION(n << " subdomains") {
             TempDir c("par-collapse-" + std::to_string(n));
             copyCase(serial, c);
-            runDecomposed(c, n, n == 4 ? "rebalance 0.1;\n" : "");
+            runDecomposed(c, n, "soilWaterSph", n == 4 ? "rebalance 0.1;\n" : "");
             const ParticleSet<2> S = soilAt(c, "0.3");
             REQUIRE(S.id == refS.id);  // none lost, none duplicated
             Particles<2> all;
@@ -132,24 +111,13 @@ TEST_CASE("parallel dry soil: a paddle turning in the soil, its loads and the so
         requireOk(shell(d->path(), "'" SPH_BIN_DIR "/sphFill'", "log.fill"), "sphFill");
     }
     requireOk(runSoilWaterSph(serial.path(), false), "serial run");
-    runDecomposed(c, 4, "rebalance 0.1;\n");
+    runDecomposed(c, 4, "soilWaterSph", "rebalance 0.1;\n");
     const ParticleSet<2> ref = soilAt(serial, "0.3"), S = soilAt(c, "0.3");
     REQUIRE(S.id == ref.id);
     CHECK(largestShift(S, ref) < 1e-9);  // measured 1.8e-12 m, with 5 rebalances
     CHECK(c.read("log.soilWaterSph").find("Rebalanced") != std::string::npos);
     // The shaft's torque and power, summed over the processes, at every record.
-    auto table = [](const std::string& text) {
-        std::vector<std::vector<double>> out;
-        std::istringstream in(text);
-        for (std::string line; std::getline(in, line);) {
-            if (line.empty() || line[0] == '#') continue;
-            std::istringstream row(line);
-            out.emplace_back();
-            for (double x; row >> x;) out.back().push_back(x);
-        }
-        return out;
-    };
-    const auto a = table(serial.read("postProcessing/loads/0/loads.dat")), b = table(c.read("postProcessing/loads/0/loads.dat"));
+    const auto a = rows(serial.read("postProcessing/loads/0/loads.dat")), b = rows(c.read("postProcessing/loads/0/loads.dat"));
     REQUIRE(a.size() == b.size());
     REQUIRE(a.size() >= 6);
     Real scale = 0;
@@ -177,7 +145,7 @@ TEST_CASE("parallel dry soil: a block sliding on a Coulomb floor keeps its sprin
                   "setting up the block");
     }
     requireOk(runSoilWaterSph(serial.path(), false), "serial run");
-    runDecomposed(c, 2);
+    runDecomposed(c, 2, "soilWaterSph");
     const ParticleSet<2> ref = soilAt(serial, "0.04"), S = soilAt(c, "0.04");
     REQUIRE(S.id == ref.id);
     const ParticleSet<2> start = soilAt(serial, "0");
@@ -206,7 +174,7 @@ TEST_CASE("parallel dry soil: a restart equals the uninterrupted run byte for by
     TempDir full("par-collapse-full"), split("par-collapse-split");
     makeCollapse(full, "0.2", "0.05");
     makeCollapse(split, "0.1", "0.05");
-    runDecomposed(full, 2, "rebalance 0.01;\n");
+    runDecomposed(full, 2, "soilWaterSph", "rebalance 0.01;\n");
     decomposeInto(split, 2, "rebalance 0.01;\n");
     requireOk(shell(split.path(), "'" SPH_BIN_DIR "/decomposeCase'", "log.decomposeCase"), "decomposeCase");
     requireOk(mpirun(split.path(), 2, "log.first", "soilWaterSph"), "first part");

@@ -39,10 +39,6 @@ Real front(const ParticleSet<2>& L) {
     return f;
 }
 
-void copyCase(const TempDir& from, const TempDir& to) {
-    for (const char* d : {"system", "constant", "0"}) fs::copy(from / d, to / d, fs::copy_options::recursive);
-}
-
 }  // namespace
 
 TEST_CASE("parallel dam break: 1 subdomain is the serial run, 2 and 4 keep every particle and its front", "[parallel][mpi]") {

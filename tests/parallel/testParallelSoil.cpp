@@ -48,37 +48,10 @@ void makeBedCase(const TempDir& c, const ControlDict& cd, bool withSoil = true) 
     requireOk(shell(c.path(), "'" SPH_BIN_DIR "/sphFill'", "log.sphFill"), "sphFill");
 }
 
-void copyCase(const TempDir& from, const TempDir& to) {
-    for (const char* d : {"system", "constant", "0"}) fs::copy(from / d, to / d, fs::copy_options::recursive);
-}
-
-// Decomposes, runs on n processes and reconstructs every time.
-void runDecomposed(const TempDir& c, int n, const std::string& extra = "") {
-    decomposeInto(c, n, extra);
-    requireOk(shell(c.path(), "'" SPH_BIN_DIR "/decomposeCase'", "log.decomposeCase"), "decomposeCase");
-    const RunResult run = mpirun(c.path(), n, "log.soilWaterSph", "soilWaterSph");
-    requireOk(run, "parallel run");
-    CHECK_THAT(run.output, Contains(std::to_string(n) + " processes (MPI)"));
-    requireOk(shell(c.path(), "'" SPH_BIN_DIR "/reconstructCase'", "log.reconstructCase"), "reconstructCase");
-}
-
 Real front(const ParticleSet<2>& L) {
     Real f = 0;
     for (const auto& x : L.x) f = std::max(f, x.x());
     return f;
-}
-
-// The rows (time and values) of a function object's file.
-std::vector<std::vector<double>> rows(const std::string& text) {
-    std::vector<std::vector<double>> out;
-    std::istringstream in(text);
-    for (std::string line; std::getline(in, line);) {
-        if (line.empty() || line[0] == '#') continue;
-        std::istringstream row(line);
-        out.emplace_back();
-        for (double v; row >> v;) out.back().push_back(v);
-    }
-    return out;
 }
 
 }  // namespace
@@ -103,7 +76,7 @@ TEST_CASE("parallel soil: water over a porous bed, 1 subdomain is the serial run
         DYNAMIC_SECTION(n << " subdomains") {
             TempDir c("par-bed-" + std::to_string(n));
             copyCase(serial, c);
-            runDecomposed(c, n);
+            runDecomposed(c, n, "soilWaterSph");
             const ParticleSet<2> L = liquidAt(c, "0.2");
             REQUIRE(L.id == refL.id);  // none lost, none duplicated
             // The master keeps the soil near its box only (on 1 process: all of it).
@@ -160,7 +133,7 @@ TEST_CASE("parallel soil: the falling head with its outflow buffer, 1 subdomain 
         DYNAMIC_SECTION(n << " subdomains") {
             TempDir c("par-head-" + std::to_string(n));
             copyCase(serial, c);
-            runDecomposed(c, n, "rebalance 0.1;\n");
+            runDecomposed(c, n, "soilWaterSph", "rebalance 0.1;\n");
             CHECK(c.read("processor0/0.3/time").find(outflow) != std::string::npos);
             const auto level = rows(c.read("postProcessing/standpipe/0/standpipe.dat"));
             REQUIRE(level.size() == ref.size());
@@ -186,7 +159,7 @@ TEST_CASE("parallel soil: absorption with suction on 2 subdomains keeps the seri
                   "setting up the absorption");
     }
     requireOk(runSoilWaterSph(serial.path(), false), "serial run");
-    runDecomposed(c, 2);
+    runDecomposed(c, 2, "soilWaterSph");
     CHECK(liquidAt(c, "0.4").id == liquidAt(serial, "0.4").id);
     // waterExtent (upper and lower end of the water) and the sand's water content at every record.
     for (const char* fo : {"postProcessing/tube/0/tube.dat", "postProcessing/sandWater/0/sandWater.dat"}) {

@@ -197,6 +197,14 @@ public:
         if (f.empty()) return;
         Pstream::comm().allReduce(f.front().data(), int(f.size() * D), Communicator::Op::sum);
     }
+    // Collective: a vector per wall of this process (its particles' pairs with
+    // them) as one per wall of allWalls(), summed over the processes: the walls' loads.
+    std::vector<Vec<D>> summedOverWalls(const std::vector<Vec<D>>& f) const {
+        std::vector<Vec<D>> g(allWalls_.size(), Vec<D>::Zero());
+        for (std::size_t k = 0; k < f.size(); ++k) g[localWall_[k]] = f[k];
+        sumOverRanks(g);
+        return g;
+    }
     // The halo's width from the next plan on (a soil's liquid: its smoothing
     // lengths grew); saved with the decomposition, which a restart resumes.
     void setWidth(Real w) {

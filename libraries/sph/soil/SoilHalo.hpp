@@ -76,22 +76,19 @@ public:
         }
     }
     void dropGhosts(ParticleSet<D>& S) const { halo_.dropGhosts(S); }
-    void sumOverRanks(std::vector<Vec<D>>& f) const { halo_.sumOverRanks(f); }
     ParticleSet<D>& allWalls() { return halo_.allWalls(); }
-    const std::vector<std::uint32_t>& wallIndex() const { return halo_.wallIndex(); }
     const Decomposition<D>& decomposition() const { return halo_.decomposition(); }
     const LiquidHalo<D>& halo() const { return halo_; }
 
 private:
     // Each wall's spring-slider from the process whose box holds it, into the whole set's fields.
     void shareFriction(const ParticleSet<D>& W, const std::vector<Vec<D>>& friction, const char* const* names) {
-        auto& all = halo_.allWalls();
-        const auto& index = halo_.wallIndex();
-        std::vector<Vec<D>> f(all.size(), Vec<D>::Zero());
+        std::vector<Vec<D>> mine(W.size(), Vec<D>::Zero());
         const int me = Pstream::rank();
         for (std::size_t k = 0; k < W.size() && k < friction.size(); ++k)
-            if (halo_.decomposition().owner(W.x[k]) == me) f[index[k]] = friction[k];
-        halo_.sumOverRanks(f);
+            if (halo_.decomposition().owner(W.x[k]) == me) mine[k] = friction[k];
+        const std::vector<Vec<D>> f = halo_.summedOverWalls(mine);
+        auto& all = halo_.allWalls();
         for (int d = 0; d < D; ++d) {
             auto& fd = all.hasField(names[d]) ? all.field(names[d]) : all.addField(names[d]);
             for (std::size_t w = 0; w < all.size(); ++w) fd[w] = f[w][d];

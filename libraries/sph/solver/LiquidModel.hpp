@@ -242,10 +242,7 @@ public:
         if (halo_) {
             // Each process's liquid pushes on its walls; the bodies' loads are the sums over every wall.
             auto& all = halo_->allWalls();
-            std::vector<Vec<D>> g(all.size(), Vec<D>::Zero());
-            const auto& index = halo_->wallIndex();
-            for (std::size_t k = 0; k < f.size(); ++k) g[index[k]] = f[k];
-            halo_->sumOverRanks(g);
+            const std::vector<Vec<D>> g = halo_->summedOverWalls(f);
             allBodies_.move(all, t);
             return allBodies_.loads(all, g, t);
         }
