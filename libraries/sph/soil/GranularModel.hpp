@@ -22,6 +22,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -77,20 +79,31 @@ public:
 
     void initialise(Particles<D>& p, Real t, bool freshStart) override {
         auto& S = p.solid;
-        // In parallel the start is the serial one, on the whole soil (in rank
-        // order: a restart keeps each process's particles as it wrote them);
-        // startParallel() then keeps this process's part.
-        if (halo_) replicate(S, false);
+        // In parallel each process keeps its part of the soil from here on, with
+        // ghosts for the start's pair sums. A fresh start under a surcharge
+        // (its load spread per column over the top rows) is the serial one, on
+        // the whole soil; startParallel() then keeps this process's part.
+        const bool whole = halo_ && freshStart && sk_.surcharge > 0, local = halo_ && !whole;
+        if (whole) replicate(S, false);  // in rank order: on 1 process the file's, as a serial run reads it
         for (const char* f : {"porosity", "soilDensity"})
             if (!S.hasField(f)) throw std::runtime_error(std::string("solid particles lack the field '") + f + "' (fill the soil with sphFill)");
         bodies_.attach(p.wall, t, freshStart);
+        if (local) {
+            allBodies_ = bodies_;  // found on every wall: moves the halo's whole set
+            soil::addStressFields(S);  // the ghosts carry them
+            halo_->start(S, p.wall, resumed_ ? &*resumed_ : nullptr);
+            bodies_.reindex(p.wall);
+            halo_->appendGhosts(S);
+        }
         wallCells_.build(p.wall.x);
         wallAtBuild_ = p.wall.x;
         wallVolume_.resize(p.wall.size());
         for (std::size_t k = 0; k < p.wall.size(); ++k) wallVolume_[k] = p.wall.m[k] / (rhoW_ > 0 ? rhoW_ : p.wall.rho[k]);
         // The filled dry density m/dp^D (constant, so a restart keeps the same c): the lightest soil's wave is the fastest.
         cellVolume_ = std::pow(dp_, D);
-        rhoRef_ = S.empty() ? 1 : *std::min_element(S.m.begin(), S.m.end()) / cellVolume_;
+        Real mMin = S.empty() ? std::numeric_limits<Real>::max() : *std::min_element(S.m.begin(), S.m.end());
+        if (halo_) mMin = Pstream::min(mMin);
+        rhoRef_ = mMin < std::numeric_limits<Real>::max() ? mMin / cellVolume_ : 1;
         prm_.c = sk_.law->pWaveSpeed(rhoRef_);
         // The contact's stiffness is the soil's own: an overlap delta pushes
         // back like the oedometric stress E_oed delta/r0 on a particle of size dp.
@@ -110,7 +123,7 @@ public:
         loadFactor_ = sk_.surchargeFactor(t);
         if (freshStart && sk_.geostatic) {
             soil::geostaticStress(S, g_, sk_.K0 >= 0 ? sk_.K0 : sk_.law->restLateralRatio(), dp_, sigma_, waterX_, rhoW_,
-                                  sk_.surcharge * sk_.surchargeFactor(t));
+                                  sk_.surcharge * sk_.surchargeFactor(t), local ? mergeTops : std::function<void(soil::ColumnTops&)>());
             if (sk_.undrained) undrainedU_ = soil::undrainedShare(S, *sk_.law, g_, waterKw_, sigma_);
             // Onto the yield surface: a K0 state may lie outside a weak soil's cone.
             std::vector<Tensor> zero(S.size(), Tensor::Zero());
@@ -125,7 +138,7 @@ public:
             // The oedometric stiffness of a layer dp thick over a wall particle's face.
             frictionStiffness_ = rhoRef_ * prm_.c * prm_.c * std::pow(dp_, D - 2);
         }
-        updateLists(p, true);
+        updateLists(p, true, local);
         if (freshStart && sk_.surcharge > 0) {
             auto& a = S.hasField(soil::surchargeField) ? S.field(soil::surchargeField) : S.addField(soil::surchargeField);
             a = soil::surchargeShares(S, pairs_, kernel_, g_, dp_, sk_.surcharge);
@@ -137,7 +150,8 @@ public:
             soil::addSurcharge(S, g_, loadFactor_);
         }
         soil::scatterStress(S, sigma_, state_);
-        if (halo_) startParallel(p);
+        if (whole) startParallel(p);
+        if (local) halo_->dropGhosts(S);
     }
 
     // A parallel run of a dry soil: decomposed at initialise, with a halo of its own (SoilHalo.hpp).
@@ -336,10 +350,24 @@ private:
         wallSoil_.build(p.wall.x, p.solid.x, pairs_.cells(), r);  // the ghosts too: the walls' soil state
         soilWall_.build(p.solid.x, p.wall.x, wallCells_, [r, rows](std::size_t i) { return i < rows ? r : Real(0); });
     }
-    // After the whole start (initialise): this process's soil and walls, their lists with the ghosts.
+    // Collective: a column's top over every process (a geostatic start's depths).
+    static void mergeTops(soil::ColumnTops& top) {
+        Bytes mine;
+        for (const auto& [k, z] : top) { buffer::put(mine, k.first); buffer::put(mine, k.second); buffer::put(mine, z); }
+        for (const auto& b : Pstream::comm().allGatherBytes(mine)) {
+            buffer::Reader r(b);
+            while (!r.done()) {
+                const long a = r.get<long>(), c = r.get<long>();
+                const Real z = r.get<Real>();
+                auto [it, fresh] = top.emplace(std::make_pair(a, c), z);
+                if (!fresh) it->second = std::max(it->second, z);
+            }
+        }
+    }
+    // After a start on the whole soil (initialise): this process's soil and walls, their lists with the ghosts.
     void startParallel(Particles<D>& p) {
         allBodies_ = bodies_;  // found on every wall: moves the halo's whole set
-        halo_->start(p.solid, p.wall, resumed_ ? &*resumed_ : nullptr);
+        halo_->startWhole(p.solid, p.wall);
         adoptWalls(p.wall);
         halo_->appendGhosts(p.solid);
         updateLists(p, true, true);
