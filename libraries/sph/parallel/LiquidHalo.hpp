@@ -26,7 +26,8 @@
 //
 // The halo serves the phase that is decomposed: the liquid, or a dry moving
 // soil (GranularModel, whose walls' soil state needs a wider halo, see
-// SoilHalo.hpp). Its particles come whole to startWhole().
+// SoilHalo.hpp; a start that its model computes on the whole soil comes
+// whole to startWhole()).
 #include "sph/parallel/Decomposition.hpp"
 #include "sph/parallel/ParticleBuffer.hpp"
 #include "sph/parallel/Pstream.hpp"
