@@ -3,9 +3,9 @@
 // decomposed into 1 subdomain, is the serial run bit for bit; into 2 and 4
 // it loses and duplicates no soil or wall particle and keeps the serial
 // run's positions and toe; a paddle turning in the soil keeps them too, and
-// its loads; so does a 3D column on 4 processes; a block sliding on a
-// Coulomb floor keeps its spring-sliders across a cut; a restart equals the
-// uninterrupted run byte for byte.
+// its loads; so does a 3D column on 4 processes, and a column started under
+// a surcharge; a block sliding on a Coulomb floor keeps its spring-sliders
+// across a cut; a restart equals the uninterrupted run byte for byte.
 #ifdef SPH_MPIEXEC
 #include "ParallelFixture.hpp"
 
@@ -207,6 +207,32 @@ TEST_CASE("parallel dry soil: a block sliding on a Coulomb floor keeps its sprin
     }
     CHECK(fmax > 0);
     CHECK(dfmax < 1e-9 * fmax);
+}
+
+TEST_CASE("parallel dry soil: a fresh start under a surcharge (computed on the whole soil) keeps the serial run's positions",
+          "[parallel][mpi][soil][mobile]") {
+    // The collapse's column loaded on its top with 2 kPa, ramped over 0.015 s:
+    // its start spreads the load per column over the top rows, on the whole soil.
+    TempDir serial("par-surcharge");
+    makeCollapse(serial, "0.1", "0.1");
+    requireOk(shell(serial.path(), set + "constant/soilProperties -entry mobileSoil/surcharge -set 2000 && " + set +
+                                       "constant/soilProperties -entry mobileSoil/surchargeRamp -set 0.015",
+                    "log.set"),
+              "the surcharge");
+    requireOk(runSoilWaterSph(serial.path(), false), "serial run");
+    const ParticleSet<2> ref = soilAt(serial, "0.1");
+    REQUIRE(largestShift(ref, soilAt(serial, "0")) > 0.01);
+    for (int n : {1, 2}) {
+        DYNAMIC_SECTION(n << " subdomains") {
+            TempDir c("par-surcharge-" + std::to_string(n));
+            copyCase(serial, c);
+            runDecomposed(c, n, "soilWaterSph");
+            const ParticleSet<2> S = soilAt(c, "0.1");
+            REQUIRE(S.id == ref.id);
+            if (n == 1) CHECK(S.x == ref.x);
+            else CHECK(largestShift(S, ref) < 1e-9);  // measured 1.2e-13 m
+        }
+    }
 }
 
 TEST_CASE("parallel dry soil: a restart equals the uninterrupted run byte for byte", "[parallel][mpi][soil][mobile][restart]") {
