@@ -26,8 +26,7 @@
 //
 // The halo serves the phase that is decomposed: the liquid, or a dry moving
 // soil (GranularModel, whose walls' soil state needs a wider halo, see
-// SoilHalo.hpp; a start that its model computes on the whole soil comes
-// whole to startWhole()).
+// SoilHalo.hpp).
 #include "sph/parallel/Decomposition.hpp"
 #include "sph/parallel/ParticleBuffer.hpp"
 #include "sph/parallel/Pstream.hpp"
@@ -69,28 +68,6 @@ public:
         migrate(L);
         nOwned_ = L.size();
         plan(L, W, false);
-    }
-    // Collective, at the start, for a set that every process holds whole, in
-    // the same order (replicated: a moving soil, whose start is computed on
-    // the whole set, as a serial run's): each process keeps what its box
-    // holds; a restart (`resumed`), what it owned at the last plan, which its
-    // plan position says. W as for start().
-    void startWhole(ParticleSet<D>& L, ParticleSet<D>& W, const Decomposition<D>* resumed) {
-        allWalls_ = W;
-        const bool fromFields = resumed && hasPlanFields(L) && hasPlanFields(W);
-        if (fromFields) {
-            dec_ = *resumed;
-        } else {
-            const Real saved = dec_.haloWidth();
-            dec_ = Decomposition<D>(L.x, Pstream::nProcs(), dec_.domain());
-            dec_.setHaloWidth(saved);
-        }
-        std::vector<char> drop(L.size(), 0);
-        for (std::size_t i = 0; i < L.size(); ++i)
-            drop[i] = dec_.owner(fromFields ? planPosition(L, i) : L.x[i]) != Pstream::rank();
-        L.erase(drop);
-        nOwned_ = L.size();
-        plan(L, W, fromFields);
     }
     // Every wall, in the same order on every process (moving walls: place them at the step's time first).
     ParticleSet<D>& allWalls() { return allWalls_; }

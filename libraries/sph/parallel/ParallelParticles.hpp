@@ -20,14 +20,12 @@ void sortById(ParticleSet<D>& s) {
 }
 
 // Collective: every process's particles of S's phase on every process, in id
-// order (the walls, and a fixed soil, which every process keeps whole); with
-// byId false in rank order, each process's in its own order (a moving soil,
-// whose restart keeps each process's particles as it wrote them).
+// order (the walls, which every process keeps whole).
 template <int D>
-void replicate(ParticleSet<D>& S, bool byId = true) {
+void replicate(ParticleSet<D>& S) {
     ParticleSet<D> all(S.phase);
     for (const auto& b : Pstream::comm().allGatherBytes(packAll(S))) all.append(unpackParticles<D>(b, S.phase));
-    if (byId) sortById(all);
+    sortById(all);
     S = std::move(all);
 }
 

@@ -80,11 +80,9 @@ public:
     void initialise(Particles<D>& p, Real t, bool freshStart) override {
         auto& S = p.solid;
         // In parallel each process keeps its part of the soil from here on, with
-        // ghosts for the start's pair sums. A fresh start under a surcharge
-        // (its load spread per column over the top rows) is the serial one, on
-        // the whole soil; startParallel() then keeps this process's part.
-        const bool whole = halo_ && freshStart && sk_.surcharge > 0, local = halo_ && !whole;
-        if (whole) replicate(S, false);  // in rank order: on 1 process the file's, as a serial run reads it
+        // ghosts for the start's pair sums; what a start sums per column (its
+        // tops, a surcharge's shares) is summed over the processes.
+        const bool local = halo_ != nullptr;
         for (const char* f : {"porosity", "soilDensity"})
             if (!S.hasField(f)) throw std::runtime_error(std::string("solid particles lack the field '") + f + "' (fill the soil with sphFill)");
         bodies_.attach(p.wall, t, freshStart);
@@ -123,7 +121,7 @@ public:
         loadFactor_ = sk_.surchargeFactor(t);
         if (freshStart && sk_.geostatic) {
             soil::geostaticStress(S, g_, sk_.K0 >= 0 ? sk_.K0 : sk_.law->restLateralRatio(), dp_, sigma_, waterX_, rhoW_,
-                                  sk_.surcharge * sk_.surchargeFactor(t), local ? mergeTops : std::function<void(soil::ColumnTops&)>());
+                                  sk_.surcharge * sk_.surchargeFactor(t), local ? topsOverAll : std::function<void(soil::ColumnValues&)>());
             if (sk_.undrained) undrainedU_ = soil::undrainedShare(S, *sk_.law, g_, waterKw_, sigma_);
             // Onto the yield surface: a K0 state may lie outside a weak soil's cone.
             std::vector<Tensor> zero(S.size(), Tensor::Zero());
@@ -141,7 +139,13 @@ public:
         updateLists(p, true, local);
         if (freshStart && sk_.surcharge > 0) {
             auto& a = S.hasField(soil::surchargeField) ? S.field(soil::surchargeField) : S.addField(soil::surchargeField);
-            a = soil::surchargeShares(S, pairs_, kernel_, g_, dp_, sk_.surcharge);
+            if (local) {
+                const Vec<D> first = firstOfAll(S);
+                a = soil::surchargeShares(S, pairs_, kernel_, g_, dp_, sk_.surcharge, &first, [](Real w) { return Real(Pstream::max(w)); },
+                                          [](soil::ColumnValues& c) { mergeColumns(c, true); });
+            } else {
+                a = soil::surchargeShares(S, pairs_, kernel_, g_, dp_, sk_.surcharge);
+            }
         }
         walls(p);
         pairState(S);
@@ -150,7 +154,6 @@ public:
             soil::addSurcharge(S, g_, loadFactor_);
         }
         soil::scatterStress(S, sigma_, state_);
-        if (whole) startParallel(p);
         if (local) halo_->dropGhosts(S);
     }
 
@@ -350,32 +353,42 @@ private:
         wallSoil_.build(p.wall.x, p.solid.x, pairs_.cells(), r);  // the ghosts too: the walls' soil state
         soilWall_.build(p.solid.x, p.wall.x, wallCells_, [r, rows](std::size_t i) { return i < rows ? r : Real(0); });
     }
-    // Collective: a column's top over every process (a geostatic start's depths).
-    static void mergeTops(soil::ColumnTops& top) {
+    // Collective: each column's value over every process, the largest (a
+    // geostatic start's tops) or the sum (a surcharge's weights), in place.
+    static void mergeColumns(soil::ColumnValues& values, bool sum) {
         Bytes mine;
-        for (const auto& [k, z] : top) { buffer::put(mine, k.first); buffer::put(mine, k.second); buffer::put(mine, z); }
+        for (const auto& [k, v] : values) { buffer::put(mine, k.first); buffer::put(mine, k.second); buffer::put(mine, v); }
+        soil::ColumnValues all;
         for (const auto& b : Pstream::comm().allGatherBytes(mine)) {
             buffer::Reader r(b);
             while (!r.done()) {
                 const long a = r.get<long>(), c = r.get<long>();
-                const Real z = r.get<Real>();
-                auto [it, fresh] = top.emplace(std::make_pair(a, c), z);
-                if (!fresh) it->second = std::max(it->second, z);
+                const Real v = r.get<Real>();
+                auto [it, fresh] = all.emplace(std::make_pair(a, c), v);
+                if (!fresh) it->second = sum ? it->second + v : std::max(it->second, v);
             }
         }
+        values = std::move(all);
     }
-    // After a start on the whole soil (initialise): this process's soil and walls, their lists with the ghosts.
-    void startParallel(Particles<D>& p) {
-        allBodies_ = bodies_;  // found on every wall: moves the halo's whole set
-        halo_->startWhole(p.solid, p.wall);
-        adoptWalls(p.wall);
-        halo_->appendGhosts(p.solid);
-        updateLists(p, true, true);
-        // The walls' and pairs' state in this process's numbering (the start's loads read it).
-        soil::gatherStress(p.solid, sigma_, state_);
-        walls(p);
-        pairState(p.solid);
-        halo_->dropGhosts(p.solid);
+    static void topsOverAll(soil::ColumnValues& tops) { mergeColumns(tops, false); }
+    // Collective: the position of the soil particle of smallest id over the
+    // processes (a serial run's first, in a fresh fill), where the columns are centred.
+    static Vec<D> firstOfAll(const ParticleSet<D>& S) {
+        Bytes mine;
+        std::size_t best = S.rows();
+        for (std::size_t i = 0; i < S.rows(); ++i)
+            if (best == S.rows() || S.id[i] < S.id[best]) best = i;
+        if (best < S.rows()) { buffer::put(mine, S.id[best]); buffer::put(mine, S.x[best]); }
+        Label id = std::numeric_limits<Label>::max();
+        Vec<D> x = Vec<D>::Zero();
+        for (const auto& b : Pstream::comm().allGatherBytes(mine)) {
+            if (b.empty()) continue;
+            buffer::Reader r(b);
+            const Label i = r.get<Label>();
+            const Vec<D> y = r.get<Vec<D>>();
+            if (i < id) { id = i; x = y; }
+        }
+        return x;
     }
     // A parallel run's walls were chosen again: what is kept per wall follows them.
     void adoptWalls(const ParticleSet<D>& W) {

@@ -3,10 +3,9 @@
 // soil is decomposed and haloed as the liquid is (sph/parallel/LiquidHalo.hpp),
 // with what its walls and its stress need.
 // - The soil is decomposed at the start and migrates as the liquid does; the
-//   start's pair sums run with the ghosts, and a geostatic start's column
-//   tops are merged over the processes (GranularModel::initialise). Only a
-//   fresh start under a surcharge (spread per column over the top rows) is
-//   computed on the whole soil by every process, which then keeps its part.
+//   start's pair sums run with the ghosts, and what it sums per column (a
+//   geostatic start's tops, a surcharge's shares) is summed over the
+//   processes (GranularModel::initialise).
 // - A wall's soil state (the stress and velocity it takes from the soil within
 //   a support) is computed by each process that keeps the wall, so a wall next
 //   to a process's own soil must see all of that wall's soil neighbours there:
@@ -35,8 +34,6 @@ public:
     // Collective, at the start: S this process's processor folder's soil, W
     // every wall, on entry; this process's soil and walls on return.
     void start(ParticleSet<D>& S, ParticleSet<D>& W, const Decomposition<D>* resumed) { halo_.start(S, W, resumed); }
-    // The same from the whole soil (every process's the same, the start computed on it).
-    void startWhole(ParticleSet<D>& S, ParticleSet<D>& W) { halo_.startWhole(S, W, nullptr); }
 
     // Collective, after the drift: whether every process plans its halo again
     // this step (then the soil migrates, renumber() may reorder what this

@@ -150,20 +150,20 @@ private:
 // column (its highest particle plus dp/2), or the highest liquid overall
 // where a column holds none. A surcharge q on the surface (Surcharge.hpp)
 // adds q to every particle's sigma_v.
-// The highest point of each column (SoilColumns' key).
-using ColumnTops = std::map<std::pair<long, long>, Real>;
+// A value per column (SoilColumns' key): its top, or a sum over it.
+using ColumnValues = std::map<std::pair<long, long>, Real>;
 
 // mergeTops: a parallel run's (each process holds a part of the columns): the
 // tops over every process, in place (GranularModel's).
 template <int D>
 void geostaticStress(const ParticleSet<D>& S, const Vec<D>& g, Real K0, Real dp, std::vector<Tensor>& sigma,
                      const std::vector<Vec<D>>& waterX = {}, Real rhoW = 0, Real surcharge = 0,
-                     const std::function<void(ColumnTops&)>& mergeTops = {}) {
+                     const std::function<void(ColumnValues&)>& mergeTops = {}) {
     const Real gm = g.norm();
     if (gm == 0) return;
     const SoilColumns<D> column(g, dp);
     const Vec<D>& up = column.up;
-    using Tops = ColumnTops;
+    using Tops = ColumnValues;
     auto highest = [&](const std::vector<Vec<D>>& x) {
         Tops top;
         for (const auto& xi : x) {

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 
 namespace sph::soil {
@@ -26,10 +27,17 @@ inline constexpr const char* surchargeField = "surcharge";
 // downward part of -sum_j V_j grad_i W_ij (zero in the interior and at the
 // floor), normalised per column to q dp^(D-1). On the top row alone the load
 // left the stress alternating by +-3 % from row to row down to 10 dp.
+// In a parallel run (each process its part of the soil, and ghosts without
+// rows) the columns are centred on `first`, the whole soil's first particle,
+// and `maxOver` and `sumOver` take the largest weight and the columns' totals
+// over the processes (GranularModel's).
 template <int D, class K, class Pairs>
-std::vector<Real> surchargeShares(const ParticleSet<D>& S, const Pairs& pairs, const K& kernel, const Vec<D>& g, Real dp, Real q) {
+std::vector<Real> surchargeShares(const ParticleSet<D>& S, const Pairs& pairs, const K& kernel, const Vec<D>& g, Real dp, Real q,
+                                  const Vec<D>* first = nullptr, const std::function<Real(Real)>& maxOver = {},
+                                  const std::function<void(ColumnValues&)>& sumOver = {}) {
     SoilColumns<D> column(g, dp);
-    if (!S.empty()) column.centredOn(S.x.front());
+    if (first) column.centredOn(*first);
+    else if (!S.empty()) column.centredOn(S.x.front());
     std::vector<Real> w(S.size(), 0);
     for (std::size_t i = 0; i < S.size(); ++i) {
         Vec<D> grad = Vec<D>::Zero();
@@ -39,11 +47,13 @@ std::vector<Real> surchargeShares(const ParticleSet<D>& S, const Pairs& pairs, c
         w[i] = S.m[i] / S.rho[i] * std::max(Real(0), -column.up.dot(grad));
     }
     // The interior's sums are round-off of a symmetric lattice: not loaded.
-    const Real wMax = S.empty() ? 0 : *std::max_element(w.begin(), w.end());
+    Real wMax = S.empty() ? 0 : *std::max_element(w.begin(), w.end());
+    if (maxOver) wMax = maxOver(wMax);
     for (auto& wi : w)
         if (wi < Real(1e-6) * wMax) wi = 0;
-    std::map<std::pair<long, long>, Real> total;  // per column
+    ColumnValues total;  // per column (a ghost's w is 0: its row is empty)
     for (std::size_t i = 0; i < S.size(); ++i) total[column(S.x[i])] += w[i];
+    if (sumOver) sumOver(total);
     std::vector<Real> a(S.size(), 0);
     const Real force = q * std::pow(dp, D - 1);
     for (std::size_t i = 0; i < S.size(); ++i) {
