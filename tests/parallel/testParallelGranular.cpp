@@ -209,10 +209,11 @@ TEST_CASE("parallel dry soil: a block sliding on a Coulomb floor keeps its sprin
     CHECK(dfmax < 1e-9 * fmax);
 }
 
-TEST_CASE("parallel dry soil: a fresh start under a surcharge (computed on the whole soil) keeps the serial run's positions",
+TEST_CASE("parallel dry soil: a fresh start under a surcharge keeps the serial run's positions",
           "[parallel][mpi][soil][mobile]") {
     // The collapse's column loaded on its top with 2 kPa, ramped over 0.015 s:
-    // its start spreads the load per column over the top rows, on the whole soil.
+    // its start spreads the load per column over the top rows, which the
+    // processes sum over each column together.
     TempDir serial("par-surcharge");
     makeCollapse(serial, "0.1", "0.1");
     requireOk(shell(serial.path(), set + "constant/soilProperties -entry mobileSoil/surcharge -set 2000 && " + set +
